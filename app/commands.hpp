@@ -1,0 +1,13 @@
+#pragma once
+// One function per subcommand; each returns the process exit status (0 ok, 2 bad input, 3 run unstable).
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace cellsim::app {
+
+// Each registers its subcommand on `app` and returns the action to run when it was chosen.
+std::function<int()> addRunCommand(CLI::App& app);
+std::function<int()> addScenesCommand(CLI::App& app);
+std::function<int()> addEffectsCommand(CLI::App& app);
+
+}  // namespace cellsim::app

@@ -1,0 +1,45 @@
+#include "engine/effects/effects.hpp"
+
+namespace cellsim {
+
+const char* phaseName(Phase p) {
+    switch (p) {
+    case Phase::Predict: return "predict";
+    case Phase::Neighbours: return "neighbours";
+    case Phase::Density: return "density";
+    case Phase::Forces: return "forces";
+    case Phase::Integrate: return "integrate";
+    case Phase::Transport: return "transport";
+    case Phase::Count: break;
+    }
+    return "?";
+}
+
+// The one table. Order = execution order within a phase: the leapfrog moves particles before XSPH corrects
+// the drift; all force effects only add to the force accumulators, so their order does not matter.
+const std::vector<EffectInfo>& effectRegistry() {
+    static const std::vector<EffectInfo> table = {
+        effects::continuityDensityInfo(), effects::pressureInfo(),       effects::morrisViscosityInfo(),
+        effects::wallFluidContactInfo(),  effects::wallSpringInfo(),     effects::wallDashpotInfo(),
+        effects::wallBendingInfo(),       effects::wallWallRepulsionInfo(), effects::settlingDampingInfo(),
+        effects::leapfrogInfo(),          effects::xsphInfo(),           effects::osmoticTransportInfo(),
+    };
+    return table;
+}
+
+const EffectInfo* findEffect(const std::string& name) {
+    for (const auto& e : effectRegistry())
+        if (e.name == name) return &e;
+    return nullptr;
+}
+
+std::string effectNames() {
+    std::string s;
+    for (const auto& e : effectRegistry()) {
+        if (!s.empty()) s += ", ";
+        s += e.name;
+    }
+    return s;
+}
+
+}  // namespace cellsim

@@ -1,0 +1,20 @@
+#pragma once
+// Descriptions (name, phases, parameters, factory) of every effect; one file per effect.
+#include "engine/effect.hpp"
+
+namespace cellsim::effects {
+
+EffectInfo continuityDensityInfo();   // continuity_density.cpp   MODEL §2.7 option 1
+EffectInfo pressureInfo();            // pressure.cpp             MODEL §2.6 (+ §4.4.1 background pressure)
+EffectInfo morrisViscosityInfo();     // morris_viscosity.cpp     MODEL §2.9 option M
+EffectInfo wallFluidContactInfo();    // wall_fluid_contact.cpp   MODEL §2.4, §0.4 P5
+EffectInfo wallSpringInfo();          // wall_spring.cpp          MODEL §2.1
+EffectInfo wallDashpotInfo();         // wall_dashpot.cpp         MODEL §2.2
+EffectInfo wallBendingInfo();         // wall_bending.cpp         MODEL §2.3
+EffectInfo wallWallRepulsionInfo();   // wall_wall_repulsion.cpp  MODEL §2.5
+EffectInfo settlingDampingInfo();     // settling_damping.cpp     MODEL §0.4 P9
+EffectInfo leapfrogInfo();            // leapfrog.cpp             MODEL §5.1
+EffectInfo xsphInfo();                // xsph.cpp                 MODEL §2.10, §0.4 P7
+EffectInfo osmoticTransportInfo();    // osmotic_transport.cpp    MODEL §3, §0.4 P1
+
+}  // namespace cellsim::effects

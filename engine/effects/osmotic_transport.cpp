@@ -1,0 +1,113 @@
+// Water transport through the semi-permeable wall (MODEL §3):
+//   dM/dt = rho_w Lp A_w (Psi_e - Psi_c),   Psi_c = P_T + Pi,   A_w = H sum_k l_k
+// P_T is the interior turgor (MODEL §3.4, §0.4 P1), the same quantity the outputs report.
+// Pi is constant (seed-literal, MODEL §3.5) or van 't Hoff, Pi = Pi_ref M_ref / M (fixed solute, MODEL §4.2 P2);
+// M_ref is the fluid mass at the moment the van 't Hoff law is switched on, unless given.
+// The mass change is spread uniformly: m_a <- s m_a and rho_a <- s rho_a with s = 1 + dM/M (MODEL §3.3), so the
+// particle volume is kinematic and added water first raises pressure.
+#include <algorithm>
+#include <cmath>
+
+#include "engine/effects/effects.hpp"
+#include "engine/turgor.hpp"
+
+namespace cellsim::effects {
+namespace {
+
+class OsmoticTransport final : public Effect {
+public:
+    using Effect::Effect;
+    void configure(World& world) override {
+        lp_ = params_.real("permeability_m_Pa_s");
+        pi_ref_Pa_ = params_.real("osmotic_potential_Pa");
+        psi_e_Pa_ = params_.real("external_potential_Pa");
+        clip_Pa_ = params_.real("max_potential_difference_Pa");
+        const bool vant_hoff = params_.choice("osmotic_law") == "van_t_hoff";
+        if (vant_hoff && !vant_hoff_) {
+            const double given = params_.real("reference_mass_kg");
+            m_ref_kg_ = given > 0 ? given : world.fluidMass();
+        }
+        vant_hoff_ = vant_hoff;
+        world.has_transport = true;
+        world.permeability_m_Pa_s = lp_;
+        world.external_potential_Pa = psi_e_Pa_;
+        world.osmotic_potential_Pa = osmoticPotential(world.fluidMass());
+    }
+    void run(Phase, World& world) override {
+        auto& f = world.fluid;
+        const double m = world.fluidMass();
+        if (m <= 0) return;
+        const double pi = osmoticPotential(m);
+        const double turgor = interiorTurgor(world);
+        double gap = psi_e_Pa_ - (turgor + pi);
+        world.water_potential_gap_Pa = gap;
+        if (clip_Pa_ > 0) gap = std::clamp(gap, -clip_Pa_, clip_Pa_);
+        const double area_m2 = world.height_m * wallLength(world.wall);
+        const double flux_kg_s = world.rest_density_kg_m3 * lp_ * area_m2 * gap;
+        const double dm = flux_kg_s * world.dt_s;
+        const double s = 1.0 + dm / m;
+        for (std::size_t a = 0; a < f.size(); ++a) {
+            f.mass[a] *= s;
+            f.rho[a] *= s;
+        }
+        world.integrated_flux_kg += dm;
+        world.last_flux_kg_s = flux_kg_s;
+        world.osmotic_potential_Pa = pi;
+    }
+    StepLimit stepLimit(const World& world) const override {
+        // Explicit exchange: a mass step dM/M changes P by about -K dM/M, which feeds back through the flux;
+        // the update is stable for Lp A_w K dt / V < 2, i.e. dt < 2 V/(Lp A_w K) = 2 A/(Lp L K) (L wall length).
+        if (lp_ <= 0 || world.wall.size() < 3) return {};
+        const double length = wallLength(world.wall);
+        double twice_area = 0;
+        const auto& w = world.wall;
+        for (std::size_t k = 0; k < w.size(); ++k) {
+            const std::size_t k1 = (k + 1 == w.size()) ? 0 : k + 1;
+            twice_area += w.x[k] * w.y[k1] - w.x[k1] * w.y[k];
+        }
+        return {std::abs(twice_area) / (lp_ * length * world.bulk_modulus_Pa), "water exchange 2V/(Lp A_w K)"};
+    }
+
+private:
+    static double wallLength(const WallState& w) {
+        double length = 0;
+        for (std::size_t k = 0; k < w.size(); ++k) {
+            const std::size_t k1 = (k + 1 == w.size()) ? 0 : k + 1;
+            length += std::hypot(w.x[k1] - w.x[k], w.y[k1] - w.y[k]);
+        }
+        return length;
+    }
+    double osmoticPotential(double m) const { return vant_hoff_ && m > 0 ? pi_ref_Pa_ * m_ref_kg_ / m : pi_ref_Pa_; }
+
+    double lp_ = 0, pi_ref_Pa_ = 0, psi_e_Pa_ = 0, clip_Pa_ = 0, m_ref_kg_ = 0;
+    bool vant_hoff_ = false;
+};
+
+const std::vector<ParamSpec>& specs() {
+    static const std::vector<ParamSpec> s = {
+        realParam("permeability_m_Pa_s", "m Pa^-1 s^-1", 5e-6, 0.0, 1e-4,
+                  "wall permeability Lp (real 1e-12, seed runs 5e-6; MODEL §3.1)", true),
+        realParam("osmotic_potential_Pa", "Pa", -300e3, -1e7, 0.0,
+                  "osmotic potential Pi (constant law) or Pi_ref at M_ref (van 't Hoff); seed -300 kPa", true),
+        realParam("external_potential_Pa", "Pa", 0.0, -1e8, 0.0,
+                  "external water potential Psi_e (0 = pure water; drying lowers it, MODEL §4.2 P2)", true),
+        choiceParam("osmotic_law", {"constant", "van_t_hoff"}, 0,
+                    "Pi constant (seed) or van 't Hoff Pi = Pi_ref M_ref/M with fixed solute (MODEL §3.5)"),
+        realParam("reference_mass_kg", "kg", 0.0, 0.0, 1e-3,
+                  "M_ref of the van 't Hoff law; 0 = the fluid mass when the law is switched on"),
+        realParam("max_potential_difference_Pa", "Pa", 0.0, 0.0, 1e8,
+                  "clip |Psi_e - Psi_c| in the flux law (MODEL §0.4 P8: optional, 50 kPa); 0 = no clip"),
+    };
+    return s;
+}
+
+}  // namespace
+
+EffectInfo osmoticTransportInfo() {
+    return {"osmotic_transport",
+            "water exchange through the wall driven by interior turgor and osmotic potential (MODEL §3)",
+            phaseBit(Phase::Transport), specs(),
+            [](ParamSet ps) { return std::make_unique<OsmoticTransport>(std::move(ps)); }};
+}
+
+}  // namespace cellsim::effects

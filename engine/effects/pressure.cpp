@@ -1,0 +1,100 @@
+// Equation of state and SPH pressure force (MODEL §2.6):
+//   P_a = K (rho_a/rho0 - 1)
+//   F_a = - sum_b m_a mu_b ( (P_a + p_b)/rho_a^2 + (P_b + p_b)/rho_b^2 ) grad_a W_ab     (symmetric form, Liu pa_sph=2)
+// Optional background pressure p_b (MODEL §4.4.1 recipe step 1): added to the pressure in the momentum equation
+// only, balanced by an equal external pressure on every wall segment, so in the continuum it cancels exactly
+// while discretely it keeps the fluid in compression for tensions below p_b (no tensile instability).
+// Turgor, the flux law and all outputs keep P = K(rho/rho0 - 1).
+#include <cmath>
+
+#include "engine/effects/effects.hpp"
+
+namespace cellsim::effects {
+namespace {
+
+class Pressure final : public Effect {
+public:
+    using Effect::Effect;
+    void configure(World& world) override {
+        bulk_Pa_ = params_.real("bulk_modulus_Pa");
+        background_Pa_ = params_.real("background_pressure_Pa");
+        world.bulk_modulus_Pa = bulk_Pa_;
+        world.request.fluid_pairs = true;
+    }
+    void run(Phase phase, World& world) override {
+        if (phase == Phase::Density) computePressure(world);
+        else applyForces(world);
+    }
+    StepLimit stepLimit(const World& world) const override {
+        // Acoustic CFL (MODEL §5.3): dt <= 0.25 h / c0 with c0 = sqrt(K / rho0).
+        const double c0 = std::sqrt(bulk_Pa_ / world.rest_density_kg_m3);
+        return {0.25 * world.smoothing_length_m / c0, "fluid acoustic CFL 0.25 h/c0"};
+    }
+
+private:
+    void computePressure(World& world) const {
+        auto& f = world.fluid;
+        const double k_over_rho0 = bulk_Pa_ / world.rest_density_kg_m3;
+        for (std::size_t a = 0; a < f.size(); ++a) f.pressure[a] = k_over_rho0 * f.rho_pred[a] - bulk_Pa_;
+    }
+    void applyForces(World& world) const {
+        auto& f = world.fluid;
+        const auto& p = world.fluid_pairs;
+        const double inv_h = 1.0 / world.height_m;
+        for (std::size_t q = 0; q < p.i.size(); ++q) {
+            const std::uint32_t a = p.i[q], b = p.j[q];
+            const double ra = f.rho_pred[a], rb = f.rho_pred[b];
+            const double term = (f.pressure[a] + background_Pa_) / (ra * ra) + (f.pressure[b] + background_Pa_) / (rb * rb);
+            // Force on a along r_ab; the pair force is antisymmetric (m_a mu_b = m_b mu_a), so momentum is exact.
+            const double s = -f.mass[a] * f.mass[b] * inv_h * term * p.grad[q];
+            const double fx = s * p.dx[q], fy = s * p.dy[q];
+            f.fx[a] += fx;
+            f.fy[a] += fy;
+            f.fx[b] -= fx;
+            f.fy[b] -= fy;
+        }
+        if (background_Pa_ > 0.0) loadWallWithExternalPressure(world);
+    }
+    // Inward force p_b * H * (segment length) along the segment normal, half to each end bead.
+    void loadWallWithExternalPressure(World& world) const {
+        auto& w = world.wall;
+        const std::size_t n = w.size();
+        double twice_area = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+            twice_area += w.x[k] * w.y[k1] - w.x[k1] * w.y[k];
+        }
+        const double orient = twice_area >= 0 ? 1.0 : -1.0;  // +1 for a counter-clockwise ring
+        const double s = 0.5 * background_Pa_ * world.height_m * orient;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+            const double ex = w.x[k1] - w.x[k], ey = w.y[k1] - w.y[k];
+            // Outward normal of a CCW segment times its length is (ey, -ex); push inward, half per bead.
+            const double fx = -s * ey, fy = s * ex;
+            w.fx[k] += fx;
+            w.fy[k] += fy;
+            w.fx[k1] += fx;
+            w.fy[k1] += fy;
+        }
+    }
+    double bulk_Pa_ = 0, background_Pa_ = 0;
+};
+
+const std::vector<ParamSpec>& specs() {
+    static const std::vector<ParamSpec> s = {
+        realParam("bulk_modulus_Pa", "Pa", 20e6, 1e3, 1e10, "fluid compression modulus K (seed Table 1: 20 MPa)"),
+        realParam("background_pressure_Pa", "Pa", 0.0, 0.0, 1e7,
+                  "background pressure p_b in the momentum equation, balanced on the wall (MODEL §4.4.1; 0 = off)"),
+    };
+    return s;
+}
+
+}  // namespace
+
+EffectInfo pressureInfo() {
+    return {"pressure", "equation of state P = K(rho/rho0 - 1) and symmetric SPH pressure force (MODEL §2.6)",
+            phaseBit(Phase::Density) | phaseBit(Phase::Forces), specs(),
+            [](ParamSet ps) { return std::make_unique<Pressure>(std::move(ps)); }};
+}
+
+}  // namespace cellsim::effects

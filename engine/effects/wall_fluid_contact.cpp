@@ -1,0 +1,97 @@
+// Wall-fluid Lennard-Jones-type contact via wall and virtual beads (MODEL §2.4, §0.4 P5):
+//   F_a<-w = f0 [ (r0/r)^p1 - (r0/r)^p2 - shift ] e_aw   for r < r_c,   F_w<-a = -F_a<-w
+// Default (12,4), shifted force, r0 = 3 um, r_c = 6 um, f0 = 6e-5 N: the quietest form measured (P5).
+// A cutoff at r0 makes it repulsive only (MODEL §4.4.1 recipe step 2).
+// A virtual bead's reaction is split 1/2-1/2 onto its two wall beads (MODEL §1.3).
+#include <algorithm>
+#include <cmath>
+
+#include "engine/effects/effects.hpp"
+#include "engine/effects/lennard_jones.hpp"
+
+namespace cellsim::effects {
+namespace {
+
+class WallFluidContact final : public Effect {
+public:
+    using Effect::Effect;
+    void configure(World& world) override {
+        f0_N_ = params_.real("strength_N");
+        r0_m_ = params_.real("zero_force_distance_m");
+        rc_m_ = std::max(params_.real("cutoff_m"), r0_m_);
+        p1_ = params_.integer("repulsive_exponent");
+        p2_ = params_.integer("attractive_exponent");
+        // Shifted force: subtract the force at the cutoff so it vanishes continuously there.
+        shift_ = params_.boolean("shifted_force") ? ljShape(r0_m_ / rc_m_, p1_, p2_) : 0.0;
+        world.request.contact_pairs = true;
+        world.request.contact_cutoff_m = std::max(world.request.contact_cutoff_m, rc_m_);
+    }
+    void run(Phase, World& world) override {
+        auto& f = world.fluid;
+        auto& w = world.wall;
+        auto& v = world.virt;
+        const auto& p = world.contact_pairs;
+        const std::size_t nw = w.size();
+        const double rc2 = rc_m_ * rc_m_;
+        for (std::size_t q = 0; q < p.fluid.size(); ++q) {
+            const std::uint32_t a = p.fluid[q], c = p.centre[q];
+            const bool is_bead = c < nw;
+            const double cx = is_bead ? w.x[c] : v.x[c - nw];
+            const double cy = is_bead ? w.y[c] : v.y[c - nw];
+            const double dx = f.x[a] - cx, dy = f.y[a] - cy;
+            const double r2 = dx * dx + dy * dy;
+            if (r2 >= rc2 || r2 == 0.0) continue;
+            const double r = std::sqrt(r2);
+            const double mag = f0_N_ * (ljShape(r0_m_ / r, p1_, p2_) - shift_);
+            const double fx = mag * dx / r, fy = mag * dy / r;
+            f.fx[a] += fx;
+            f.fy[a] += fy;
+            if (is_bead) {
+                w.fx[c] -= fx;
+                w.fy[c] -= fy;
+            } else {
+                v.fx[c - nw] -= fx;
+                v.fy[c - nw] -= fy;
+            }
+        }
+    }
+    StepLimit stepLimit(const World& world) const override {
+        // Pair stiffness f0 |phi'(s)| / r0 at s = r/r0 = 0.8 (deeper than the ~0.9 compression carrying the
+        // fresh turgor, MODEL §2.4), acting on the reduced mass of a fluid particle and a wall bead.
+        if (world.fluid.size() == 0 || f0_N_ <= 0) return {};
+        const double k = f0_N_ * ljShapeSlope(0.8, p1_, p2_) / r0_m_;
+        double m_f = world.fluid.mass[0];
+        for (double m : world.fluid.mass) m_f = std::min(m_f, m);
+        double inv_m = 1.0 / m_f;
+        if (!world.wall.fixed && world.wall.bead_mass_kg > 0) inv_m += 1.0 / world.wall.bead_mass_kg;
+        return {2.0 / std::sqrt(k * inv_m), "wall-fluid contact 2/omega at r = 0.8 r0"};
+    }
+
+private:
+    double f0_N_ = 0, r0_m_ = 0, rc_m_ = 0, shift_ = 0;
+    int p1_ = 12, p2_ = 4;
+};
+
+const std::vector<ParamSpec>& specs() {
+    static const std::vector<ParamSpec> s = {
+        realParam("strength_N", "N", 6e-5, 0.0, 1.0, "force scale f0 (MODEL §0.4 P5: 6e-5 N for (12,4))"),
+        realParam("zero_force_distance_m", "m", 3e-6, 1e-8, 1e-4, "r0, where the force changes sign (MODEL §2.4)"),
+        realParam("cutoff_m", "m", 6e-6, 1e-8, 1e-4,
+                  "r_c, beyond which the force is zero; r_c <= r0 makes the contact repulsive only (MODEL §4.4.1)"),
+        intParam("repulsive_exponent", 12, 1, 24, "p1 (MODEL §0.4 P5: 12)"),
+        intParam("attractive_exponent", 4, 0, 23, "p2 (MODEL §0.4 P5: 4)"),
+        boolParam("shifted_force", true, "subtract the force at r_c so it vanishes continuously (MODEL §2.4)"),
+    };
+    return s;
+}
+
+}  // namespace
+
+EffectInfo wallFluidContactInfo() {
+    return {"wall_fluid_contact",
+            "Lennard-Jones contact between fluid particles and wall + virtual beads (MODEL §2.4, §0.4 P5)",
+            phaseBit(Phase::Forces), specs(),
+            [](ParamSet ps) { return std::make_unique<WallFluidContact>(std::move(ps)); }};
+}
+
+}  // namespace cellsim::effects

@@ -1,0 +1,231 @@
+#include "engine/neighbour_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cellsim {
+
+void updateVirtualBeads(World& world) {
+    const auto& w = world.wall;
+    auto& v = world.virt;
+    const std::size_t n = w.size();
+    v.x.resize(n);
+    v.y.resize(n);
+    v.vx.resize(n);
+    v.vy.resize(n);
+    v.fx.assign(n, 0.0);
+    v.fy.assign(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+        v.x[k] = 0.5 * (w.x[k] + w.x[k1]);
+        v.y[k] = 0.5 * (w.y[k] + w.y[k1]);
+        v.vx[k] = 0.5 * (w.vx_pred[k] + w.vx_pred[k1]);
+        v.vy[k] = 0.5 * (w.vy_pred[k] + w.vy_pred[k1]);
+    }
+}
+
+void NeighbourSearch::update(World& world) {
+    updateVirtualBeads(world);
+    if (!valid_ || world.smoothing_length_m != built_h_m_ || movedTooFar(world)) rebuild(world);
+    if (world.request.fluid_pairs) refreshFluidPairs(world);
+    if (world.request.contact_pairs) refreshNearWall(world);
+}
+
+bool NeighbourSearch::movedTooFar(const World& world) const {
+    // A virtual bead moves by at most the larger displacement of its two end beads, so checking the beads
+    // covers it.
+    const double limit2 = 0.25 * skin_m_ * skin_m_;
+    const auto& f = world.fluid;
+    if (f.size() != fluid_x0_.size() || world.wall.size() != wall_x0_.size()) return true;
+    for (std::size_t a = 0; a < f.size(); ++a) {
+        const double dx = f.x[a] - fluid_x0_[a], dy = f.y[a] - fluid_y0_[a];
+        if (dx * dx + dy * dy > limit2) return true;
+    }
+    const auto& w = world.wall;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+        const double dx = w.x[k] - wall_x0_[k], dy = w.y[k] - wall_y0_[k];
+        if (dx * dx + dy * dy > limit2) return true;
+    }
+    return false;
+}
+
+void NeighbourSearch::rebuild(World& world) {
+    ++rebuilds_;
+    valid_ = true;
+    built_h_m_ = world.smoothing_length_m;
+    fluid_x0_ = world.fluid.x;
+    fluid_y0_ = world.fluid.y;
+    wall_x0_ = world.wall.x;
+    wall_y0_ = world.wall.y;
+
+    const double fluid_cut = 2.0 * world.smoothing_length_m;
+    const double contact_cut = std::max(world.request.contact_cutoff_m, fluid_cut);
+    if (world.request.fluid_pairs || world.request.contact_pairs) {
+        // One grid of fluid particles serves both searches; cell size = the larger cutoff plus skin.
+        const double cell = std::max(world.request.fluid_pairs ? fluid_cut : 0.0,
+                                     world.request.contact_pairs ? contact_cut : 0.0) + skin_m_;
+        const auto& f = world.fluid;
+        double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+        if (f.size() > 0) {
+            xmin = *std::min_element(f.x.begin(), f.x.end());
+            xmax = *std::max_element(f.x.begin(), f.x.end());
+            ymin = *std::min_element(f.y.begin(), f.y.end());
+            ymax = *std::max_element(f.y.begin(), f.y.end());
+        }
+        cell_m_ = cell;
+        grid_x0_ = xmin;
+        grid_y0_ = ymin;
+        nx_ = std::max(1, static_cast<int>(std::floor((xmax - xmin) / cell)) + 1);
+        ny_ = std::max(1, static_cast<int>(std::floor((ymax - ymin) / cell)) + 1);
+        const std::size_t ncell = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+        cell_start_.assign(ncell + 1, 0);
+        particle_cell_.resize(f.size());
+        for (std::size_t a = 0; a < f.size(); ++a) {
+            const int cx = std::clamp(static_cast<int>((f.x[a] - xmin) / cell), 0, nx_ - 1);
+            const int cy = std::clamp(static_cast<int>((f.y[a] - ymin) / cell), 0, ny_ - 1);
+            particle_cell_[a] = static_cast<std::uint32_t>(cy * nx_ + cx);
+            ++cell_start_[particle_cell_[a] + 1];
+        }
+        for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+        cell_particles_.resize(f.size());
+        std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+        for (std::size_t a = 0; a < f.size(); ++a) cell_particles_[fill[particle_cell_[a]]++] = static_cast<std::uint32_t>(a);
+    }
+    if (world.request.fluid_pairs) buildFluidPairs(world, fluid_cut + skin_m_);
+    if (world.request.contact_pairs) buildContactPairs(world, contact_cut + skin_m_);
+    if (world.request.wall_pairs) buildWallPairs(world, world.request.wall_cutoff_m + skin_m_);
+}
+
+void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
+    const auto& f = world.fluid;
+    auto& p = world.fluid_pairs;
+    p.i.clear();
+    p.j.clear();
+    const double c2 = cutoff_m * cutoff_m;
+    // Half stencil: own cell (j > i) and four of the eight neighbour cells, so each pair appears once.
+    static constexpr int kStencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    for (int cy = 0; cy < ny_; ++cy) {
+        for (int cx = 0; cx < nx_; ++cx) {
+            const std::uint32_t c = static_cast<std::uint32_t>(cy * nx_ + cx);
+            for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+                const std::uint32_t a = cell_particles_[s];
+                for (std::uint32_t t = s + 1; t < cell_start_[c + 1]; ++t) {
+                    const std::uint32_t b = cell_particles_[t];
+                    const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
+                    if (dx * dx + dy * dy < c2) {
+                        p.i.push_back(std::min(a, b));
+                        p.j.push_back(std::max(a, b));
+                    }
+                }
+                for (const auto& st : kStencil) {
+                    const int ox = cx + st[0], oy = cy + st[1];
+                    if (ox < 0 || ox >= nx_ || oy >= ny_) continue;
+                    const std::uint32_t o = static_cast<std::uint32_t>(oy * nx_ + ox);
+                    for (std::uint32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) {
+                        const std::uint32_t b = cell_particles_[t];
+                        const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
+                        if (dx * dx + dy * dy < c2) {
+                            p.i.push_back(std::min(a, b));
+                            p.j.push_back(std::max(a, b));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    const std::size_t n = p.i.size();
+    p.dx.resize(n);
+    p.dy.resize(n);
+    p.r2.resize(n);
+    p.w.resize(n);
+    p.grad.resize(n);
+}
+
+void NeighbourSearch::buildContactPairs(World& world, double cutoff_m) {
+    const auto& f = world.fluid;
+    auto& p = world.contact_pairs;
+    p.fluid.clear();
+    p.centre.clear();
+    const double c2 = cutoff_m * cutoff_m;
+    const std::size_t nw = world.wall.size();
+    for (std::size_t c = 0; c < 2 * nw; ++c) {
+        const double cxm = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
+        const double cym = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
+        // Centres outside the fluid grid still find particles in the clamped border cells: the grid
+        // spans the fluid's bounding box, so clamping loses nothing within one cell of it.
+        const int gx = static_cast<int>(std::floor((cxm - grid_x0_) / cell_m_));
+        const int gy = static_cast<int>(std::floor((cym - grid_y0_) / cell_m_));
+        for (int oy = gy - 1; oy <= gy + 1; ++oy) {
+            if (oy < 0 || oy >= ny_) continue;
+            for (int ox = gx - 1; ox <= gx + 1; ++ox) {
+                if (ox < 0 || ox >= nx_) continue;
+                const std::uint32_t o = static_cast<std::uint32_t>(oy * nx_ + ox);
+                for (std::uint32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) {
+                    const std::uint32_t a = cell_particles_[t];
+                    const double dx = f.x[a] - cxm, dy = f.y[a] - cym;
+                    if (dx * dx + dy * dy < c2) {
+                        p.fluid.push_back(a);
+                        p.centre.push_back(static_cast<std::uint32_t>(c));
+                    }
+                }
+            }
+        }
+    }
+}
+
+void NeighbourSearch::buildWallPairs(World& world, double cutoff_m) {
+    const auto& w = world.wall;
+    auto& p = world.wall_pairs;
+    p.k.clear();
+    p.l.clear();
+    const std::size_t n = w.size();
+    const double c2 = cutoff_m * cutoff_m;
+    // The ring has O(100-1000) beads and is rebuilt rarely: a direct double loop is cheaper than a grid here.
+    for (std::size_t k = 0; k < n; ++k) {
+        for (std::size_t l = k + 2; l < n; ++l) {
+            if (k == 0 && l == n - 1) continue;  // bonded across the ring closure
+            const double dx = w.x[k] - w.x[l], dy = w.y[k] - w.y[l];
+            if (dx * dx + dy * dy < c2) {
+                p.k.push_back(static_cast<std::uint32_t>(k));
+                p.l.push_back(static_cast<std::uint32_t>(l));
+            }
+        }
+    }
+}
+
+void NeighbourSearch::refreshFluidPairs(World& world) const {
+    const auto& f = world.fluid;
+    auto& p = world.fluid_pairs;
+    const double h = world.smoothing_length_m;
+    const std::size_t n = p.i.size();
+    const KernelType kt = world.kernel;
+    for (std::size_t q = 0; q < n; ++q) {
+        const std::uint32_t a = p.i[q], b = p.j[q];
+        const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
+        const double r2 = dx * dx + dy * dy;
+        const KernelValue kv = evaluateKernel(kt, std::sqrt(r2), h);
+        p.dx[q] = dx;
+        p.dy[q] = dy;
+        p.r2[q] = r2;
+        p.w[q] = kv.w;
+        p.grad[q] = kv.grad_factor;
+    }
+}
+
+void NeighbourSearch::refreshNearWall(World& world) const {
+    auto& f = world.fluid;
+    f.near_wall.assign(f.size(), 0);
+    const double lim = 2.0 * world.smoothing_length_m;
+    const double lim2 = lim * lim;
+    const std::size_t nw = world.wall.size();
+    const auto& p = world.contact_pairs;
+    for (std::size_t q = 0; q < p.fluid.size(); ++q) {
+        const std::uint32_t a = p.fluid[q], c = p.centre[q];
+        const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
+        const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
+        const double dx = f.x[a] - cx, dy = f.y[a] - cy;
+        if (dx * dx + dy * dy < lim2) f.near_wall[a] = 1;
+    }
+}
+
+}  // namespace cellsim

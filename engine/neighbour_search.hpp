@@ -1,0 +1,48 @@
+#pragma once
+// Cell-list neighbour search with a Verlet skin (never all pairs for the fluid).
+// The lists hold every pair within cutoff + skin; they are rebuilt when any particle has moved more than
+// skin/2 since the last build, so no pair inside the cutoff can be missing in between.
+#include <cstdint>
+#include <vector>
+
+#include "engine/world.hpp"
+
+namespace cellsim {
+
+class NeighbourSearch {
+public:
+    explicit NeighbourSearch(double skin_m) : skin_m_(skin_m) {}
+
+    // Rebuilds the lists if needed, then refreshes the per-pair geometry and kernel values, the virtual
+    // bead positions and the near-wall flags. Call once per step after the predictor.
+    void update(World& world);
+
+    void forceRebuild() { valid_ = false; }
+    std::uint64_t rebuilds() const { return rebuilds_; }
+    double skin() const { return skin_m_; }
+
+private:
+    void rebuild(World& world);
+    bool movedTooFar(const World& world) const;
+    void buildFluidPairs(World& world, double cutoff_m);
+    void buildContactPairs(World& world, double cutoff_m);
+    void buildWallPairs(World& world, double cutoff_m);
+    void refreshFluidPairs(World& world) const;
+    void refreshNearWall(World& world) const;
+
+    double skin_m_;
+    bool valid_ = false;
+    std::uint64_t rebuilds_ = 0;
+    double built_h_m_ = 0;
+    std::vector<double> fluid_x0_, fluid_y0_, wall_x0_, wall_y0_;  // positions at the last build
+
+    // Cell grid of fluid particles (counting sort), reused between builds to avoid allocation.
+    double grid_x0_ = 0, grid_y0_ = 0, cell_m_ = 0;
+    int nx_ = 0, ny_ = 0;
+    std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
+};
+
+// Recomputes virtual bead positions and velocities (midpoints of the segments, MODEL §1.3) from v*.
+void updateVirtualBeads(World& world);
+
+}  // namespace cellsim

@@ -1,0 +1,134 @@
+#include "engine/output/run_outputs.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace cellsim {
+
+namespace {
+const char* kColumns =
+    "t_s,step,turgor_Pa,turgor_all_Pa,young_laplace_Pa,osmotic_Pa,external_Pa,mass_kg,area_m2,perimeter_m,"
+    "hull_perimeter_m,d_eq_m,d_feret_m,major_m,minor_m,mean_tension_N,hoop_strain,kinetic_J,wall_elastic_J,"
+    "water_balance_rel,max_speed_m_s,density_ratio_min,density_ratio_max,fluid_outside";
+
+void row(std::ostream& o, const Measurements& m) {
+    o << m.time_s << ',' << m.step << ',' << m.turgor_Pa << ',' << m.turgor_all_Pa << ',' << m.young_laplace_Pa << ','
+      << m.osmotic_Pa << ',' << m.external_Pa << ',' << m.mass_kg << ',' << m.area_m2 << ',' << m.perimeter_m << ','
+      << m.hull_perimeter_m << ',' << m.d_eq_m << ',' << m.d_feret_m << ',' << m.major_m << ',' << m.minor_m << ','
+      << m.mean_tension_N << ',' << m.hoop_strain << ',' << m.kinetic_J << ',' << m.wall_elastic_J << ','
+      << m.water_balance_rel << ',' << m.max_speed_m_s << ',' << m.density_ratio_min << ',' << m.density_ratio_max
+      << ',' << m.fluid_outside << '\n';
+}
+
+// JSON numbers: non-finite values are not JSON, write null.
+std::string num(double v) {
+    if (!std::isfinite(v)) return "null";
+    std::ostringstream o;
+    o.precision(17);
+    o << v;
+    return o.str();
+}
+
+std::string quote(const std::string& s) {
+    std::string r = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') r += '\\';
+        if (c == '\n') {
+            r += "\\n";
+            continue;
+        }
+        r += c;
+    }
+    return r + "\"";
+}
+}  // namespace
+
+TimeseriesWriter::TimeseriesWriter(const std::string& path) : file_(path) { file_.stream() << kColumns << '\n'; }
+
+void TimeseriesWriter::write(const Measurements& m) { row(file_.stream(), m); }
+
+std::string stagesCsv(const std::vector<StageRecord>& records, double height_m) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "stage,label,start_s,end_s,steady," << kColumns << ",tension_over_PRH\n";
+    for (const auto& r : records) {
+        o << r.index + 1 << ',' << '"' << r.label << '"' << ',' << r.start_s << ',' << r.end_s << ','
+          << (r.steady ? 1 : 0) << ',';
+        row(o, r.end);
+        std::string line = o.str();
+        line.pop_back();  // drop the newline row() wrote, to append one more column
+        o.str("");
+        o << line;
+        const double radius = std::sqrt(r.end.area_m2 / 3.14159265358979323846);
+        const double prh = r.end.turgor_Pa * radius * height_m;
+        o << ',' << (prh != 0 ? r.end.mean_tension_N / prh : 0.0) << '\n';
+    }
+    return o.str();
+}
+
+std::string summaryJson(const Simulation& sim, const Protocol& protocol, const Measurements& m, const RunInfo& info) {
+    const StepBudget b = sim.stepBudget();
+    std::ostringstream o;
+    o << "{\n";
+    o << "  \"scene\": " << quote(sim.scene().name) << ",\n";
+    o << "  \"stop_reason\": " << quote(info.stop_reason) << ",\n";
+    o << "  \"turgor_Pa\": " << num(m.turgor_Pa) << ",\n";
+    o << "  \"turgor_all_particles_Pa\": " << num(m.turgor_all_Pa) << ",\n";
+    o << "  \"young_laplace_Pa\": " << num(m.young_laplace_Pa) << ",\n";
+    o << "  \"hoop_tension_N\": " << num(m.mean_tension_N) << ",\n";
+    o << "  \"hoop_strain\": " << num(m.hoop_strain) << ",\n";
+    o << "  \"osmotic_potential_Pa\": " << num(m.osmotic_Pa) << ",\n";
+    o << "  \"external_potential_Pa\": " << num(m.external_Pa) << ",\n";
+    o << "  \"mass_kg\": " << num(m.mass_kg) << ",\n";
+    o << "  \"area_m2\": " << num(m.area_m2) << ",\n";
+    o << "  \"perimeter_m\": " << num(m.perimeter_m) << ",\n";
+    o << "  \"hull_perimeter_m\": " << num(m.hull_perimeter_m) << ",\n";
+    o << "  \"d_eq_m\": " << num(m.d_eq_m) << ",\n";
+    o << "  \"d_feret_m\": " << num(m.d_feret_m) << ",\n";
+    o << "  \"major_m\": " << num(m.major_m) << ",\n";
+    o << "  \"minor_m\": " << num(m.minor_m) << ",\n";
+    o << "  \"kinetic_J\": " << num(m.kinetic_J) << ",\n";
+    o << "  \"wall_elastic_J\": " << num(m.wall_elastic_J) << ",\n";
+    o << "  \"water_balance_rel\": " << num(m.water_balance_rel) << ",\n";
+    o << "  \"max_speed_m_s\": " << num(m.max_speed_m_s) << ",\n";
+    o << "  \"fluid_outside\": " << m.fluid_outside << ",\n";
+    o << "  \"wall_self_intersects\": " << (m.wall_self_intersects ? "true" : "false") << ",\n";
+    const FreshReference& fr = protocol.fresh();
+    if (fr.valid) {
+        o << "  \"X_over_X0\": " << num(m.mass_kg / fr.mass_kg) << ",\n";
+        o << "  \"A_over_A0\": " << num(m.area_m2 / fr.area_m2) << ",\n";
+        o << "  \"P_over_P0\": " << num(m.perimeter_m / fr.perimeter_m) << ",\n";
+        o << "  \"Deq_over_D0\": " << num(m.d_eq_m / fr.d_eq_m) << ",\n";
+    }
+    o << "  \"steady\": " << (info.steady ? "true" : "false") << ",\n";
+    o << "  \"stages_completed\": " << protocol.records().size() << ",\n";
+    o << "  \"steps\": " << sim.world().step << ",\n";
+    o << "  \"sim_time_s\": " << num(sim.world().time_s) << ",\n";
+    o << "  \"wall_time_s\": " << num(info.wall_time_s) << ",\n";
+    o << "  \"dt_s\": " << num(b.dt_s) << ",\n";
+    o << "  \"dt_limit_s\": " << num(b.limit_s) << ",\n";
+    o << "  \"dt_limit_binding\": " << quote(b.binding) << ",\n";
+    o << "  \"dt_limits\": {";
+    for (std::size_t i = 0; i < b.limits.size(); ++i)
+        o << (i ? ", " : "") << quote(b.limits[i].what) << ": " << num(b.limits[i].dt_s);
+    o << "},\n";
+    o << "  \"fluid_particles\": " << sim.world().fluid.size() << ",\n";
+    o << "  \"wall_beads\": " << sim.world().wall.size() << ",\n";
+    o << "  \"neighbour_rebuilds\": " << sim.neighbours().rebuilds() << ",\n";
+    o << "  \"phases\": {";
+    for (int p = 0; p < kPhaseCount; ++p)
+        o << (p ? ", " : "") << quote(phaseName(static_cast<Phase>(p))) << ": " << num(sim.phaseSeconds()[static_cast<std::size_t>(p)]);
+    o << "},\n";
+    o << "  \"effects\": {";
+    const auto& st = sim.effectStats();
+    for (std::size_t i = 0; i < st.size(); ++i)
+        o << (i ? "," : "") << "\n    " << quote(st[i].name) << ": {\"calls\": " << st[i].calls
+          << ", \"seconds\": " << num(st[i].seconds) << "}";
+    o << "\n  },\n";
+    o << "  \"notes\": [";
+    for (std::size_t i = 0; i < protocol.notes().size(); ++i) o << (i ? ", " : "") << quote(protocol.notes()[i]);
+    o << "]\n}\n";
+    return o.str();
+}
+
+}  // namespace cellsim

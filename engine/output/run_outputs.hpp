@@ -1,0 +1,36 @@
+#pragma once
+// The files `cellsim run` writes: timeseries.csv (one row per output interval), stages.csv (one row per
+// stage end) and summary.json (final state, budget, effect costs).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/diagnostics.hpp"
+#include "engine/output/atomic_file.hpp"
+#include "engine/protocol.hpp"
+#include "engine/simulation.hpp"
+
+namespace cellsim {
+
+class TimeseriesWriter {
+public:
+    explicit TimeseriesWriter(const std::string& path);
+    void write(const Measurements& m);
+    void commit() { file_.commit(); }
+
+private:
+    AtomicFile file_;
+};
+
+std::string stagesCsv(const std::vector<StageRecord>& records, double height_m);
+
+struct RunInfo {
+    double wall_time_s = 0;
+    bool steady = false;
+    std::string stop_reason;   // "until", "protocol complete", "unstable: ..."
+    double hoop_strain_reference = 0;
+};
+
+std::string summaryJson(const Simulation& sim, const Protocol& protocol, const Measurements& m, const RunInfo& info);
+
+}  // namespace cellsim

@@ -1,0 +1,82 @@
+#include "engine/protocol.hpp"
+
+#include <algorithm>
+
+namespace cellsim {
+
+Protocol::Protocol(Simulation& sim)
+    : sim_(sim), sample_steps_(static_cast<std::uint64_t>(sim.scene().table("numerics").integer("sample_interval_steps"))),
+      detector_(sim.scene().table("steady_state"), sim.world().has_transport) {
+    last_ = sim_.measure();
+}
+
+void Protocol::beginStage() {
+    const Stage& st = stages()[stage_];
+    stage_started_ = true;
+    stage_start_s_ = sim_.world().time_s;
+    detector_.reset();
+    ramp_from_.clear();
+    for (const ParamChange& c : st.changes) {
+        ramp_from_.push_back(sim_.parameter(c.table, c.key));
+        const ParamSet& ps = sim_.scene().table(c.table);
+        const bool numeric = ps.specs()[static_cast<std::size_t>(ps.indexOf(c.key))].type == ParamType::Real;
+        // Words and switches change at once; numbers ramp when the stage asks for a ramp.
+        if (!numeric || st.ramp_s <= 0) {
+            const std::string note = sim_.setParameter(c.table, c.key, c.value);
+            if (!note.empty()) notes_.push_back(note);
+        }
+    }
+}
+
+void Protocol::applyRamp(double fraction) {
+    const Stage& st = stages()[stage_];
+    for (std::size_t i = 0; i < st.changes.size(); ++i) {
+        const ParamChange& c = st.changes[i];
+        const ParamSet& ps = sim_.scene().table(c.table);
+        if (ps.specs()[static_cast<std::size_t>(ps.indexOf(c.key))].type != ParamType::Real) continue;
+        const double v = ramp_from_[i] + fraction * (c.value - ramp_from_[i]);
+        const std::string note = sim_.setParameter(c.table, c.key, v);
+        if (!note.empty() && fraction >= 1.0) notes_.push_back(note);
+    }
+}
+
+void Protocol::endStage(bool steady) {
+    const Stage& st = stages()[stage_];
+    StageRecord r;
+    r.index = stage_;
+    r.label = st.label;
+    r.start_s = stage_start_s_;
+    r.end_s = sim_.world().time_s;
+    r.steady = steady;
+    r.end = last_;
+    records_.push_back(r);
+    if (st.fresh_reference) {
+        fresh_.valid = true;
+        fresh_.mass_kg = last_.mass_kg;
+        fresh_.area_m2 = last_.area_m2;
+        fresh_.perimeter_m = last_.perimeter_m;
+        fresh_.hull_perimeter_m = last_.hull_perimeter_m;
+        fresh_.d_eq_m = last_.d_eq_m;
+        fresh_.d_feret_m = last_.d_feret_m;
+    }
+    ++stage_;
+    stage_started_ = false;
+}
+
+bool Protocol::advance(std::uint64_t max_steps) {
+    if (done()) return false;
+    if (!stage_started_) beginStage();
+    const Stage& st = stages()[stage_];
+    sim_.run(std::min(sample_steps_, max_steps));
+    const double elapsed = sim_.world().time_s - stage_start_s_;
+    const bool ramping = st.ramp_s > 0 && elapsed < st.ramp_s;
+    if (st.ramp_s > 0) applyRamp(std::min(1.0, elapsed / st.ramp_s));
+    last_ = sim_.measure();
+    // The steady test starts only once the ramp is complete: a ramp is a moving target.
+    const bool steady = !ramping && detector_.add(last_);
+    if (st.until_steady && steady) endStage(true);
+    else if (elapsed >= st.duration_s * (1 - 1e-12)) endStage(false);
+    return !done();
+}
+
+}  // namespace cellsim

@@ -1,0 +1,62 @@
+#pragma once
+// Runs a scene's stages: applies each stage's parameter changes (at once, or ramped linearly), measures every
+// sample interval, ends a stage at steady state (MODEL §6.3) or after its duration, records the state at the
+// end of each stage, and captures the fresh reference (X0, A0, D0, P0; MODEL §4.1).
+#include <string>
+#include <vector>
+
+#include "engine/diagnostics.hpp"
+#include "engine/simulation.hpp"
+#include "engine/steady_state.hpp"
+
+namespace cellsim {
+
+struct StageRecord {
+    std::size_t index = 0;
+    std::string label;
+    double start_s = 0, end_s = 0;  // simulated time [s]
+    bool steady = false;            // ended by the steady test (not by its time limit)
+    Measurements end;               // state at its end
+};
+
+struct FreshReference {
+    bool valid = false;
+    double mass_kg = 0, area_m2 = 0, perimeter_m = 0, hull_perimeter_m = 0, d_eq_m = 0, d_feret_m = 0;
+};
+
+class Protocol {
+public:
+    explicit Protocol(Simulation& sim);
+
+    // Advance by one sample interval (at most max_steps steps). Returns false once every stage has ended.
+    bool advance(std::uint64_t max_steps = ~0ull);
+    bool done() const { return stage_ >= stages().size(); }
+
+    const Measurements& last() const { return last_; }
+    bool steady() const { return detector_.steady(); }
+    std::size_t stageIndex() const { return stage_; }
+    const std::vector<StageRecord>& records() const { return records_; }
+    const FreshReference& fresh() const { return fresh_; }
+    const std::vector<std::string>& notes() const { return notes_; }  // clamps and other warnings
+    std::uint64_t sampleSteps() const { return sample_steps_; }
+
+private:
+    const std::vector<Stage>& stages() const { return sim_.scene().stages; }
+    void beginStage();
+    void applyRamp(double fraction);
+    void endStage(bool steady);
+
+    Simulation& sim_;
+    std::uint64_t sample_steps_;
+    std::size_t stage_ = 0;
+    bool stage_started_ = false;
+    double stage_start_s_ = 0;
+    std::vector<double> ramp_from_;  // values at the stage start, per change
+    SteadyStateDetector detector_;
+    Measurements last_;
+    std::vector<StageRecord> records_;
+    FreshReference fresh_;
+    std::vector<std::string> notes_;
+};
+
+}  // namespace cellsim

@@ -1,0 +1,208 @@
+#include "engine/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "engine/input_error.hpp"
+#include "engine/setup.hpp"
+
+namespace cellsim {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string formatLimits(const StepBudget& b) {
+    std::ostringstream o;
+    o.precision(3);
+    for (std::size_t i = 0; i < b.limits.size(); ++i)
+        o << (i ? "; " : "") << b.limits[i].what << ": " << b.limits[i].dt_s << " s";
+    return o.str();
+}
+}  // namespace
+
+Simulation::Simulation(Scene scene, SimulationOptions options)
+    : scene_(std::move(scene)), options_(options),
+      neighbours_(0.0) {
+    world_ = buildWorld(scene_);
+    neighbours_ = NeighbourSearch(scene_.table("numerics").real("neighbour_skin_ratio") * world_.smoothing_length_m);
+    // Construct only the listed effects, in registry order (= execution order within a phase).
+    for (const EffectInfo& info : effectRegistry()) {
+        if (!scene_.hasEffect(info.name)) continue;
+        const std::size_t idx = effects_.size();
+        effects_.push_back(info.make(scene_.table(info.name)));
+        effect_names_.push_back(info.name);
+        effect_stats_.push_back({info.name, 0, 0.0});
+        for (int p = 0; p < kPhaseCount; ++p)
+            if (info.phases & phaseBit(static_cast<Phase>(p))) phase_lists_[static_cast<std::size_t>(p)].push_back(idx);
+    }
+    configureAll();
+    const StepBudget b = stepBudget();
+    if (world_.dt_s > b.limit_s && !options_.allow_unstable_dt) {
+        std::ostringstream o;
+        o.precision(3);
+        o << scene_.path << ": [numerics] key 'dt_s': " << world_.dt_s << " s exceeds the stability limit "
+          << b.limit_s << " s set by " << b.binding << " (" << formatLimits(b) << "); expected dt_s <= " << b.limit_s
+          << " s";
+        throw InputError(o.str());
+    }
+}
+
+void Simulation::configureAll() {
+    world_.request = NeighbourRequest{};
+    for (auto& e : effects_) e->configure(world_);
+    neighbours_.forceRebuild();
+}
+
+StepBudget Simulation::stepBudget() const {
+    StepBudget b;
+    b.dt_s = world_.dt_s;
+    b.limit_s = std::numeric_limits<double>::infinity();
+    b.binding = "nothing";
+    for (const auto& e : effects_) {
+        const StepLimit l = e->stepLimit(world_);
+        if (!std::isfinite(l.dt_s)) continue;
+        b.limits.push_back(l);
+        if (l.dt_s < b.limit_s) {
+            b.limit_s = l.dt_s;
+            b.binding = l.what;
+        }
+    }
+    return b;
+}
+
+void Simulation::step() {
+    auto runPhase = [&](Phase p) {
+        const auto t0 = Clock::now();
+        for (std::size_t idx : phase_lists_[static_cast<std::size_t>(p)]) {
+            const auto te = Clock::now();
+            effects_[idx]->run(p, world_);
+            effect_stats_[idx].calls++;
+            effect_stats_[idx].seconds += secondsSince(te);
+        }
+        phase_seconds_[static_cast<std::size_t>(p)] += secondsSince(t0);
+    };
+
+    runPhase(Phase::Predict);
+    {
+        const auto t0 = Clock::now();
+        neighbours_.update(world_);
+        phase_seconds_[static_cast<std::size_t>(Phase::Neighbours)] += secondsSince(t0);
+    }
+    auto& f = world_.fluid;
+    std::fill(f.fx.begin(), f.fx.end(), 0.0);
+    std::fill(f.fy.begin(), f.fy.end(), 0.0);
+    std::fill(f.drho.begin(), f.drho.end(), 0.0);
+    auto& w = world_.wall;
+    std::fill(w.fx.begin(), w.fx.end(), 0.0);
+    std::fill(w.fy.begin(), w.fy.end(), 0.0);
+    runPhase(Phase::Density);
+    runPhase(Phase::Forces);
+    // Reactions collected on the massless virtual beads go 1/2-1/2 to their end beads (MODEL §1.3).
+    const std::size_t nw = w.size();
+    for (std::size_t k = 0; k < nw; ++k) {
+        const std::size_t k1 = (k + 1 == nw) ? 0 : k + 1;
+        const double hx = 0.5 * world_.virt.fx[k], hy = 0.5 * world_.virt.fy[k];
+        w.fx[k] += hx;
+        w.fy[k] += hy;
+        w.fx[k1] += hx;
+        w.fy[k1] += hy;
+    }
+    runPhase(Phase::Integrate);
+    runPhase(Phase::Transport);
+    world_.first_step = false;
+    world_.step++;
+    world_.time_s = static_cast<double>(world_.step) * world_.dt_s;
+}
+
+Effect* Simulation::effect(const std::string& name) const {
+    for (std::size_t i = 0; i < effects_.size(); ++i)
+        if (effect_names_[i] == name) return effects_[i].get();
+    return nullptr;
+}
+
+bool Simulation::hasEffect(const std::string& name) const { return effect(name) != nullptr; }
+
+double Simulation::parameter(const std::string& table, const std::string& key) const {
+    Effect* e = effect(table);
+    if (!e) throw InputError("parameter " + table + "." + key + ": effect '" + table + "' is not in this scene");
+    const int i = e->params().indexOf(key);
+    if (i < 0) throw InputError("parameter " + table + "." + key + ": unknown key '" + key + "'");
+    return e->params().number(i);
+}
+
+std::string Simulation::setParameter(const std::string& table, const std::string& key, double value) {
+    Effect* e = effect(table);
+    if (!e) throw InputError("parameter " + table + "." + key + ": effect '" + table + "' is not in this scene");
+    ParamSet& ps = e->params();
+    const int i = ps.indexOf(key);
+    if (i < 0) throw InputError("parameter " + table + "." + key + ": unknown key '" + key + "'");
+    const ParamSpec& spec = ps.specs()[static_cast<std::size_t>(i)];
+    std::string note;
+    if (const std::string err = ParamSet::validateNumber(spec, value); !err.empty()) {
+        // Out of the parameter's own range: clamp into it and say so (the app's sliders rely on this).
+        const double clamped = std::clamp(value, spec.min, spec.max);
+        std::ostringstream o;
+        o << table << "." << key << " = " << value << " is outside [" << spec.min << ", " << spec.max << "] "
+          << spec.unit << "; clamped to " << clamped;
+        note = o.str();
+        value = std::isfinite(clamped) ? clamped : ps.number(i);
+    }
+    const double old = ps.number(i);
+    ps.setNumber(i, value);
+    e->configure(world_);
+    if (!options_.allow_unstable_dt && world_.dt_s > stepBudget().limit_s) {
+        // The step cannot integrate this value: bisect between the old (stable) and the new value for the
+        // largest stable one (the limits are monotone in a stiffness), then report it (DESIGN lesson 6).
+        double good = old, bad = value;
+        for (int it = 0; it < 60; ++it) {
+            const double mid = 0.5 * (good + bad);
+            ps.setNumber(i, mid);
+            e->configure(world_);
+            (world_.dt_s <= stepBudget().limit_s ? good : bad) = mid;
+        }
+        ps.setNumber(i, good);
+        e->configure(world_);
+        std::ostringstream o;
+        o.precision(4);
+        o << table << "." << key << " = " << value << " " << spec.unit << " needs dt below " << world_.dt_s
+          << " s; clamped to " << good << " " << spec.unit << " (" << stepBudget().binding << ")";
+        note = o.str();
+    }
+    return note;
+}
+
+Snapshot Simulation::snapshot() const {
+    Snapshot s;
+    const auto& w = world_.wall;
+    const auto& f = world_.fluid;
+    s.step = world_.step;
+    s.time_s = world_.time_s;
+    s.scene_name = scene_.name;
+    s.wall_x_m = w.x;
+    s.wall_y_m = w.y;
+    s.wall_tension_N = w.tension_N;
+    s.wall_thickness_m = world_.wall_thickness_m;
+    s.fluid_x_m = f.x;
+    s.fluid_y_m = f.y;
+    s.fluid_vx_m_s = f.vx;
+    s.fluid_vy_m_s = f.vy;
+    s.fluid_pressure_Pa = f.pressure;
+    s.fluid_density_kg_m3 = f.rho;
+    s.fluid_mass_kg = f.mass;
+    s.smoothing_length_m = world_.smoothing_length_m;
+    const Measurements m = measure();
+    s.turgor_Pa = m.turgor_Pa;
+    s.osmotic_potential_Pa = world_.osmotic_potential_Pa;
+    s.external_potential_Pa = world_.external_potential_Pa;
+    s.permeability_m_Pa_s = world_.permeability_m_Pa_s;
+    s.fluid_mass_total_kg = m.mass_kg;
+    s.area_m2 = m.area_m2;
+    s.dt_s = world_.dt_s;
+    s.dt_limit_s = stepBudget().limit_s;
+    return s;
+}
+
+}  // namespace cellsim

@@ -1,0 +1,46 @@
+#pragma once
+// A self-contained, copyable picture of the simulation at one instant.
+// The renderer, the app and the file writers see only this, never engine internals.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cellsim {
+
+struct Snapshot {
+    std::uint64_t step = 0;   // steps taken since the scene began
+    double time_s = 0.0;      // simulated time since the scene began [s]
+    std::string scene_name;   // scene "name" key, for labels
+
+    // Wall beads in ring order (bead k is bonded to k+1, the last to the first).
+    std::vector<double> wall_x_m, wall_y_m;
+    std::vector<double> wall_tension_N;   // tension of element k -> k+1 [N], > 0 stretched
+    double wall_thickness_m = 6e-6;       // drawn band width [m] (MODEL §1.1 t_w)
+
+    // Fluid (SPH) particles.
+    std::vector<double> fluid_x_m, fluid_y_m;
+    std::vector<double> fluid_vx_m_s, fluid_vy_m_s;
+    std::vector<double> fluid_pressure_Pa;     // P = K(rho/rho0 - 1) [Pa]
+    std::vector<double> fluid_density_kg_m3;   // [kg m^-3]
+    std::vector<double> fluid_mass_kg;         // full 3-D particle mass [kg]
+    double smoothing_length_m = 0.0;           // h [m]; the renderer may size discs by the spacing h/1.2
+
+    // Particles a health check flagged (indices into the fluid arrays / wall arrays); drawn highlighted.
+    std::vector<std::uint32_t> flagged_fluid, flagged_wall;
+
+    // Scalars for labels and plots.
+    double turgor_Pa = 0.0;            // interior volume-weighted mean pressure (MODEL §3.4)
+    double osmotic_potential_Pa = 0.0; // Pi [Pa]
+    double external_potential_Pa = 0.0;// Psi_e [Pa]
+    double permeability_m_Pa_s = 0.0;  // Lp [m Pa^-1 s^-1]
+    double fluid_mass_total_kg = 0.0;  // M [kg]
+    double moisture_ratio = 1.0;       // X/X0 = M / M_fresh (1 when the scene has no fresh reference)
+    double area_m2 = 0.0;              // wall polygon area [m^2]
+    double area_ratio = 1.0;           // A/A0 (1 when unknown)
+    double dt_s = 0.0;                 // current step [s]
+    double dt_limit_s = 0.0;           // stability limit [s]
+    bool healthy = true;               // false once a health check failed
+    std::string health_message;        // which check failed, for the UI
+};
+
+}  // namespace cellsim

@@ -1,0 +1,11 @@
+#pragma once
+#include "engine/world.hpp"
+
+namespace cellsim {
+
+// Turgor pressure P_T = sum V_a P_a / sum V_a, V_a = m_a / rho_a, over interior particles: those with no wall
+// or virtual bead within 2h (MODEL §3.4, §0.4 P1: the all-particle mean reads 10 % high because the edge layer
+// keeps its compression history). Falls back to all particles when none is interior. [Pa]
+double interiorTurgor(const World& world);
+
+}  // namespace cellsim

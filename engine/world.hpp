@@ -1,0 +1,121 @@
+#pragma once
+// The simulated state, structure-of-arrays, SI units throughout (MODEL §0.3 notation).
+// Time levels follow the Liu & Liu leapfrog (MODEL §5.1): positions at step n, velocities and densities at
+// half steps, "predicted" fields (v*, rho*) at step n for force evaluation.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "engine/kernel.hpp"
+
+namespace cellsim {
+
+// Wall (DEM) beads in ring order: bead k is bonded to k+1, the last to the first (MODEL §1.2).
+struct WallState {
+    std::vector<double> x, y;            // position at step n [m]
+    std::vector<double> vx, vy;          // velocity at n-1/2 [m/s]
+    std::vector<double> vx_pred, vy_pred;// predicted velocity v* at n [m/s]
+    std::vector<double> fx, fy;          // total force at n [N]
+    std::vector<double> ax_prev, ay_prev;// acceleration of the previous step [m/s^2]
+    std::vector<double> rest_length_m;   // rest length of element k -> k+1 [m]
+    std::vector<double> tension_N;       // tension of element k -> k+1 [N] (written by wall_spring)
+    double bead_mass_kg = 0;             // m_w, equal for all beads (MODEL §1.2)
+    bool fixed = false;                  // a fixed ring is never moved (fluid_only scene)
+    std::size_t size() const { return x.size(); }
+};
+
+// Massless midpoints of wall segments, slaved to the beads (MODEL §1.3). Virtual bead k sits on element k -> k+1.
+struct VirtualBeads {
+    std::vector<double> x, y, vx, vy;    // [m], [m/s]
+    std::vector<double> fx, fy;          // force collected this step [N], split 1/2-1/2 onto beads k, k+1
+};
+
+// Fluid (SPH) particles. Masses are full 3-D masses of a prism of height H (MODEL §0.3).
+struct FluidState {
+    std::vector<double> x, y;              // [m] at n
+    std::vector<double> vx, vy;            // [m/s] at n-1/2
+    std::vector<double> vx_pred, vy_pred;  // v* [m/s] at n
+    std::vector<double> rho, rho_pred;     // density at n-1/2 and predicted at n [kg m^-3]
+    std::vector<double> drho, drho_prev;   // d rho/dt at n and n-1 [kg m^-3 s^-1]
+    std::vector<double> mass;              // [kg]
+    std::vector<double> pressure;          // P = K(rho*/rho0 - 1) at n [Pa] (written by the pressure effect)
+    std::vector<double> fx, fy;            // total force at n [N]
+    std::vector<double> ax_prev, ay_prev;  // acceleration of the previous step [m/s^2]
+    std::vector<std::uint8_t> near_wall;   // 1 when a wall or virtual bead lies within 2h (MODEL §3.4, §0.4 P1)
+    std::size_t size() const { return x.size(); }
+};
+
+// Fluid-fluid pairs within the Verlet list, with the kernel evaluated at the current positions.
+struct FluidPairs {
+    std::vector<std::uint32_t> i, j;
+    std::vector<double> dx, dy;        // r_ij = r_i - r_j [m]
+    std::vector<double> r2;            // |r_ij|^2 [m^2]
+    std::vector<double> w, grad;       // W [m^-2] and (dW/dr)/r [m^-4]; zero beyond 2h
+};
+
+// Fluid particle to wall centre pairs; centre c < N_w is wall bead c, c >= N_w is virtual bead c - N_w.
+struct ContactPairs {
+    std::vector<std::uint32_t> fluid, centre;
+};
+
+// Non-bonded wall bead pairs (|k - l| >= 2 along the ring).
+struct WallPairs {
+    std::vector<std::uint32_t> k, l;
+};
+
+// What the effects of a scene need from the neighbour search (filled when effects are configured).
+struct NeighbourRequest {
+    bool fluid_pairs = false;
+    bool contact_pairs = false;
+    bool wall_pairs = false;
+    double contact_cutoff_m = 0;   // fluid to wall centre (also 2h for the near-wall flag)
+    double wall_cutoff_m = 0;      // wall bead to wall bead
+};
+
+struct World {
+    // Constants of the scene (MODEL Appendix A).
+    double height_m = 100e-6;              // H, out-of-plane thickness of the slice
+    double rest_density_kg_m3 = 1000;      // rho_0
+    double wall_thickness_m = 6e-6;        // t_w
+    double smoothing_length_m = 0;         // h
+    double fluid_spacing_m = 0;            // initial lattice spacing Delta
+    double dt_s = 5e-9;                    // time step
+    KernelType kernel = KernelType::Quartic;
+    double bulk_modulus_Pa = 20e6;         // K of the equation of state (set by the pressure effect)
+
+    WallState wall;
+    VirtualBeads virt;
+    FluidState fluid;
+
+    NeighbourRequest request;
+    FluidPairs fluid_pairs;
+    ContactPairs contact_pairs;
+    WallPairs wall_pairs;
+
+    // Clock.
+    std::uint64_t step = 0;                // steps taken since the scene began
+    double time_s = 0;                     // simulated time since the scene began [s]
+    bool first_step = true;                // leapfrog start (MODEL §5.1 step 1)
+
+    // Water bookkeeping (MODEL §3, §6): M(t) - M(0) must equal the integrated flux.
+    double initial_fluid_mass_kg = 0;
+    double integrated_flux_kg = 0;         // sum of dM over all steps [kg]
+    double last_flux_kg_s = 0;             // dM/dt of the last step [kg/s]
+    double water_potential_gap_Pa = 0;     // Psi_e - Psi_c of the last transport step [Pa]
+    double osmotic_potential_Pa = 0;       // Pi in force at the last transport step [Pa]
+    double external_potential_Pa = 0;      // Psi_e in force [Pa]
+    double permeability_m_Pa_s = 0;        // Lp in force [m Pa^-1 s^-1]
+    bool has_transport = false;
+
+    // Energies updated by the effects that own them.
+    double wall_elastic_energy_J = 0;      // wall_spring (and wall_bending) stored energy [J]
+
+    double fluidMass() const {
+        double m = 0;
+        for (double v : fluid.mass) m += v;
+        return m;
+    }
+    std::size_t wallCentres() const { return 2 * wall.size(); }
+};
+
+}  // namespace cellsim

@@ -1,0 +1,2 @@
+find_package(doctest CONFIG REQUIRED)
+include(doctest)
