@@ -1,0 +1,316 @@
+// Each force effect on a tiny fixed configuration against hand-computed values (MODEL §2), plus momentum
+// conservation of the pair forces and exact leapfrog kinematics.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "engine/kernel.hpp"
+#include "engine/turgor.hpp"
+#include "test_support.hpp"
+
+using namespace cellsim;
+using namespace cellsim::test;
+
+namespace {
+
+// A square ring of 4 beads with side s, centred on the origin, counter-clockwise.
+World squareRing(double side_m, double rest_m) {
+    World w;
+    resizeWall(w, 4);
+    const double hs = 0.5 * side_m;
+    w.wall.x = {-hs, hs, hs, -hs};
+    w.wall.y = {-hs, -hs, hs, hs};
+    w.wall.rest_length_m.assign(4, rest_m);
+    w.wall.bead_mass_kg = 1.77e-12;
+    return w;
+}
+
+void clearForces(World& w) {
+    std::fill(w.wall.fx.begin(), w.wall.fx.end(), 0.0);
+    std::fill(w.wall.fy.begin(), w.wall.fy.end(), 0.0);
+    std::fill(w.fluid.fx.begin(), w.fluid.fx.end(), 0.0);
+    std::fill(w.fluid.fy.begin(), w.fluid.fy.end(), 0.0);
+}
+
+}  // namespace
+
+TEST_CASE("wall_spring: neo-Hookean tension in stretch, linear k_s in compression, forces along the bonds") {
+    const double l0 = 4.7116e-6, G = 80e6, t = 6e-6, H = 100e-6;
+    for (double lambda : {1.02, 0.97}) {
+        World w = squareRing(lambda * l0, l0);
+        w.wall_thickness_m = t;
+        w.height_m = H;
+        auto e = makeEffect("wall_spring");
+        e->configure(w);
+        e->run(Phase::Forces, w);
+        // Hand values: T = G t H (lambda - lambda^-3) = 8e7 * 6e-6 * 1e-4 * (1.02 - 1.02^-3) for stretch;
+        // T = 4 G t H / l0 * (l - l0) for compression.
+        const double expected = lambda >= 1 ? G * t * H * (lambda - std::pow(lambda, -3))
+                                            : 4 * G * t * H / l0 * (lambda * l0 - l0);
+        INFO("lambda=", lambda);
+        for (double tk : w.wall.tension_N) CHECK(tk == doctest::Approx(expected).epsilon(1e-12));
+        // Bead 0 at (-s/2, -s/2): element 0 pulls it towards +x with T, element 3 (3 -> 0) towards +y with T.
+        CHECK(w.wall.fx[0] == doctest::Approx(expected).epsilon(1e-12));
+        CHECK(w.wall.fy[0] == doctest::Approx(expected).epsilon(1e-12));
+        double sx = 0, sy = 0;
+        for (int k = 0; k < 4; ++k) {
+            sx += w.wall.fx[k];
+            sy += w.wall.fy[k];
+        }
+        CHECK(std::abs(sx) < 1e-18);
+        CHECK(std::abs(sy) < 1e-18);
+    }
+}
+
+TEST_CASE("wall_spring: stability limit is sqrt(m_w / k_s) with k_s = 4 G t H / l0 (MODEL §5.3: 6.6e-9 s)") {
+    World w;
+    resizeWall(w, 100);
+    w.wall.rest_length_m.assign(100, 2 * 75e-6 * std::sin(std::numbers::pi / 100));
+    w.wall.bead_mass_kg = 1.77e-12;
+    auto e = makeEffect("wall_spring");
+    e->configure(w);
+    // MODEL §2.1 table: k_s = 4.07e4 N/m, dt_crit 6.6e-9 s.
+    CHECK(e->stepLimit(w).dt_s == doctest::Approx(6.59e-9).epsilon(2e-3));
+}
+
+TEST_CASE("wall_dashpot: central form projects the relative velocity on the bond") {
+    World w = squareRing(1e-6, 1e-6);
+    w.wall.vx_pred = {1.0, 0.0, 0.0, 0.0};  // bead 0 moving +x at 1 m/s, the rest at rest
+    w.wall.vy_pred = {0.5, 0.0, 0.0, 0.0};
+    auto e = makeEffect("wall_dashpot", {{"damping_N_s_m", 2e-6}});
+    e->configure(w);
+    e->run(Phase::Forces, w);
+    // Bond 0-1 lies along x: force on 0 is gamma (v1 - v0).x = -2e-6 N in x; bond 3-0 lies along y: -1e-6 N in y.
+    CHECK(w.wall.fx[0] == doctest::Approx(-2e-6));
+    CHECK(w.wall.fy[0] == doctest::Approx(-1e-6));
+    CHECK(w.wall.fx[1] == doctest::Approx(2e-6));
+    CHECK(w.wall.fy[3] == doctest::Approx(1e-6));
+}
+
+TEST_CASE("wall_bending: forces are minus the gradient of U = k_b/2 sum (theta - theta0)^2") {
+    // An irregular pentagon; the reference is a central finite difference of the energy, independent of the
+    // force formula.
+    World w;
+    resizeWall(w, 5);
+    w.wall.x = {1.0, 0.4, -0.8, -0.7, 0.5};
+    w.wall.y = {0.0, 0.9, 0.6, -0.7, -0.8};
+    w.wall.bead_mass_kg = 1;
+    const double kb = 2.5;
+    auto e = makeEffect("wall_bending", {{"stiffness_N_m_rad", kb}});
+    e->configure(w);
+    auto energy = [&](World& ww) {
+        clearForces(ww);
+        ww.wall_elastic_energy_J = 0;
+        e->run(Phase::Forces, ww);
+        return ww.wall_elastic_energy_J;
+    };
+    clearForces(w);
+    w.wall_elastic_energy_J = 0;
+    e->run(Phase::Forces, w);
+    const std::vector<double> fx = w.wall.fx, fy = w.wall.fy;
+    const double eps = 1e-6;
+    for (int k = 0; k < 5; ++k) {
+        World p = w, m = w;
+        p.wall.x[k] += eps;
+        m.wall.x[k] -= eps;
+        const double gx = (energy(p) - energy(m)) / (2 * eps);
+        p = w;
+        m = w;
+        p.wall.y[k] += eps;
+        m.wall.y[k] -= eps;
+        const double gy = (energy(p) - energy(m)) / (2 * eps);
+        INFO("bead ", k);
+        // Difference error O(eps^2 U''') ~ 1e-12; 1e-6 absolute covers round-off of the energy difference.
+        CHECK(fx[static_cast<std::size_t>(k)] == doctest::Approx(-gx).epsilon(1e-6));
+        CHECK(fy[static_cast<std::size_t>(k)] == doctest::Approx(-gy).epsilon(1e-6));
+    }
+}
+
+TEST_CASE("wall_fluid_contact: (12,4) shifted force on a fluid particle, reactions on bead and virtual bead") {
+    World w;
+    resizeWall(w, 3);
+    w.wall.x = {0.0, 1e-3, 0.0};  // a large triangle: only bead 0 (and later one virtual bead) is near the fluid
+    w.wall.y = {0.0, 0.0, 1e-3};
+    w.virt.x = {0.5e-3, 0.5e-3, 0.0};
+    w.virt.y = {0.0, 0.5e-3, 0.5e-3};
+    resizeFluid(w, 1, 3.2e-12, 1000);
+    w.fluid.x = {2.5e-6};
+    w.fluid.y = {0.0};
+    w.contact_pairs.fluid = {0};
+    w.contact_pairs.centre = {0};
+    auto e = makeEffect("wall_fluid_contact");
+    e->configure(w);
+    e->run(Phase::Forces, w);
+    // Hand value at r = 2.5 um: f0 [(3/2.5)^12 - (3/2.5)^4 - ((3/6)^12 - (3/6)^4)]
+    //   = 6e-5 * (8.916100448 - 2.0736 - (0.000244141 - 0.0625)) = 4.14286e-4 N, pushing the particle to +x.
+    const double expected = 6e-5 * (std::pow(1.2, 12) - std::pow(1.2, 4) - (std::pow(0.5, 12) - std::pow(0.5, 4)));
+    CHECK(expected == doctest::Approx(4.14286e-4).epsilon(1e-5));
+    CHECK(w.fluid.fx[0] == doctest::Approx(expected).epsilon(1e-12));
+    CHECK(w.fluid.fy[0] == doctest::Approx(0.0));
+    CHECK(w.wall.fx[0] == doctest::Approx(-expected).epsilon(1e-12));
+
+    // The same particle near virtual bead 0 (centre index N_w + 0): the reaction lands on the virtual bead;
+    // the stepper then splits it 1/2-1/2 onto beads 0 and 1.
+    clearForces(w);
+    w.fluid.x = {0.5e-3};
+    w.fluid.y = {2.5e-6};
+    w.contact_pairs.centre = {3};
+    e->run(Phase::Forces, w);
+    CHECK(w.fluid.fy[0] == doctest::Approx(expected).epsilon(1e-12));
+    CHECK(w.virt.fy[0] == doctest::Approx(-expected).epsilon(1e-12));
+    CHECK(w.wall.fy[0] == 0.0);
+}
+
+TEST_CASE("pressure and continuity on two particles against the hand-computed quartic kernel") {
+    World w;
+    w.height_m = 1e-4;
+    w.smoothing_length_m = 6e-6;
+    w.rest_density_kg_m3 = 1000;
+    resizeFluid(w, 2, 3e-12, 1000);
+    w.fluid.x = {0.0, 6e-6};  // q = 1
+    w.fluid.rho_pred = {1010.0, 1005.0};
+    w.fluid.vx_pred = {1.0, -1.0};
+    allFluidPairs(w);
+    auto p = makeEffect("pressure");
+    auto c = makeEffect("continuity_density");
+    p->configure(w);
+    c->configure(w);
+    p->run(Phase::Density, w);
+    c->run(Phase::Density, w);
+    p->run(Phase::Forces, w);
+    CHECK(w.fluid.pressure[0] == doctest::Approx(20e6 * 0.010).epsilon(1e-12));
+    CHECK(w.fluid.pressure[1] == doctest::Approx(20e6 * 0.005).epsilon(1e-12));
+    // Quartic at q = 1: dW/dr = (a/h)(-9/4 + 19/8 - 5/8) = -0.5 a/h, a = 15/(7 pi h^2).
+    const double h = 6e-6, a = 15.0 / (7.0 * std::numbers::pi * h * h), dwdr = -0.5 * a / h;
+    // Particle 0 is at -x of particle 1, so grad_0 W_01 = dW/dr * (x0 - x1)/r = -dW/dr (along +x).
+    const double grad0x = -dwdr;
+    const double term = 2e5 / (1010.0 * 1010.0) + 1e5 / (1005.0 * 1005.0);
+    const double f0x = -3e-12 * (3e-12 / 1e-4) * term * grad0x;  // m_0 mu_1 (...) grad_0 W_01
+    CHECK(w.fluid.fx[0] == doctest::Approx(f0x).epsilon(1e-12));
+    CHECK(w.fluid.fx[1] == doctest::Approx(-f0x).epsilon(1e-12));
+    CHECK(f0x < 0);  // pressure pushes the pair apart: particle 0 to -x
+    // Continuity: d rho_0/dt = mu_1 (v_0 - v_1) . grad_0 W_01 = (3e-12/1e-4) * 2 * grad0x (approaching: > 0).
+    CHECK(w.fluid.drho[0] == doctest::Approx(3e-8 * 2.0 * grad0x).epsilon(1e-12));
+    CHECK(w.fluid.drho[1] == doctest::Approx(3e-8 * 2.0 * grad0x).epsilon(1e-12));
+    CHECK(w.fluid.drho[0] > 0);
+}
+
+TEST_CASE("morris_viscosity on two particles: hand value, opposes the relative velocity") {
+    World w;
+    w.height_m = 1e-4;
+    w.smoothing_length_m = 6e-6;
+    resizeFluid(w, 2, 3e-12, 1000);
+    w.fluid.x = {0.0, 3e-6};  // q = 0.5
+    w.fluid.vy_pred = {0.2, -0.2};  // shear
+    allFluidPairs(w);
+    auto v = makeEffect("morris_viscosity");
+    v->configure(w);
+    v->run(Phase::Forces, w);
+    const double h = 6e-6, q = 0.5, a = 15.0 / (7.0 * std::numbers::pi * h * h);
+    const double grad = a / (h * h) * (-9.0 / 4.0 + 19.0 / 8.0 * q - 5.0 / 8.0 * q * q);  // (dW/dr)/r
+    const double r2 = 9e-12;
+    // F_0 = m_0 mu_1 (2 eta) r^2 grad / (rho_0 rho_1 (r^2 + 0.01 h^2)) (v_0 - v_1)
+    const double expected = 3e-12 * 3e-8 * 2 * 1e-2 * r2 * grad / (1e6 * (r2 + 0.01 * h * h)) * 0.4;
+    CHECK(w.fluid.fy[0] == doctest::Approx(expected).epsilon(1e-12));
+    CHECK(w.fluid.fy[1] == doctest::Approx(-expected).epsilon(1e-12));
+    CHECK(w.fluid.fy[0] < 0);
+}
+
+TEST_CASE("SPH pair forces conserve momentum on a random cloud (pressure also angular momentum)") {
+    World w;
+    w.height_m = 1e-4;
+    w.smoothing_length_m = 6e-6;
+    resizeFluid(w, 40, 3e-12, 1000);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> pos(0, 20e-6), vel(-1, 1), rho(990, 1020), mass(2e-12, 4e-12);
+    for (std::size_t a = 0; a < 40; ++a) {
+        w.fluid.x[a] = pos(rng);
+        w.fluid.y[a] = pos(rng);
+        w.fluid.vx_pred[a] = vel(rng);
+        w.fluid.vy_pred[a] = vel(rng);
+        w.fluid.rho_pred[a] = rho(rng);
+        w.fluid.mass[a] = mass(rng);
+    }
+    allFluidPairs(w);
+    auto p = makeEffect("pressure", {{"background_pressure_Pa", 0.0}});
+    auto v = makeEffect("morris_viscosity");
+    p->configure(w);
+    v->configure(w);
+    p->run(Phase::Density, w);
+    p->run(Phase::Forces, w);
+    // Pressure forces are central: angular momentum is conserved too (Morris viscosity acts along v_ab and
+    // conserves linear momentum only).
+    double torque = 0, tscale = 0;
+    for (std::size_t a = 0; a < 40; ++a) {
+        torque += w.fluid.x[a] * w.fluid.fy[a] - w.fluid.y[a] * w.fluid.fx[a];
+        tscale += std::abs(w.fluid.x[a] * w.fluid.fy[a]) + std::abs(w.fluid.y[a] * w.fluid.fx[a]);
+    }
+    CHECK(std::abs(torque) < 1e-14 * tscale);
+    v->run(Phase::Forces, w);
+    double sx = 0, sy = 0, scale = 0;
+    for (std::size_t a = 0; a < 40; ++a) {
+        sx += w.fluid.fx[a];
+        sy += w.fluid.fy[a];
+        scale += std::abs(w.fluid.fx[a]) + std::abs(w.fluid.fy[a]);
+    }
+    // Pairwise antisymmetric central forces: the sums vanish to round-off (1e-14 of the force scale).
+    CHECK(std::abs(sx) < 1e-14 * scale);
+    CHECK(std::abs(sy) < 1e-14 * scale);
+}
+
+TEST_CASE("settling_damping: force -c_d m v on fluid and wall") {
+    World w;
+    resizeWall(w, 3);
+    w.wall.bead_mass_kg = 2e-12;
+    w.wall.vx_pred = {1.0, 0.0, 0.0};
+    resizeFluid(w, 1, 3e-12, 1000);
+    w.fluid.vy_pred = {-2.0};
+    auto e = makeEffect("settling_damping", {{"rate_per_s", 1e5}});
+    e->configure(w);
+    e->run(Phase::Forces, w);
+    CHECK(w.wall.fx[0] == doctest::Approx(-1e5 * 2e-12 * 1.0));
+    CHECK(w.fluid.fy[0] == doctest::Approx(-1e5 * 3e-12 * -2.0));
+}
+
+TEST_CASE("leapfrog integrates constant acceleration exactly: x_n = a (n dt)^2 / 2") {
+    World w;
+    w.dt_s = 1e-3;
+    resizeFluid(w, 1, 2.0, 1000);
+    auto e = makeEffect("leapfrog");
+    e->configure(w);
+    for (int n = 0; n < 100; ++n) {
+        e->run(Phase::Predict, w);
+        w.fluid.fx[0] = 2.0 * 3.0;  // a = 3 m/s^2 on a 2 kg particle
+        e->run(Phase::Integrate, w);
+        w.first_step = false;
+    }
+    // Leapfrog is exact for constant acceleration; 1e-12 relative covers round-off over 100 steps.
+    CHECK(w.fluid.x[0] == doctest::Approx(0.5 * 3.0 * 0.1 * 0.1).epsilon(1e-12));
+    CHECK(w.fluid.vx[0] == doctest::Approx(3.0 * 0.0995).epsilon(1e-12));  // v at t = 99.5 dt
+}
+
+TEST_CASE("osmotic_transport: dM = rho_w Lp A_w (Psi_e - P_T - Pi) dt, spread uniformly on m and rho") {
+    World w;
+    w.dt_s = 5e-9;
+    w.height_m = 1e-4;
+    w.rest_density_kg_m3 = 1000;
+    // A square wall 10 um on a side: A_w = H * 40 um.
+    const double side = 10e-6;
+    resizeWall(w, 4);
+    w.wall.x = {0, side, side, 0};
+    w.wall.y = {0, 0, side, side};
+    resizeFluid(w, 2, 1e-12, 1000);
+    w.fluid.pressure = {100e3, 200e3};
+    w.fluid.near_wall = {0, 1};  // only particle 0 is interior: P_T = 100 kPa (MODEL §3.4, §0.4 P1)
+    CHECK(interiorTurgor(w) == doctest::Approx(100e3));
+    auto e = makeEffect("osmotic_transport");  // Pi = -300 kPa, Psi_e = 0, Lp = 5e-6
+    e->configure(w);
+    e->run(Phase::Transport, w);
+    const double dm = 1000 * 5e-6 * (1e-4 * 4 * side) * (0 - 100e3 + 300e3) * 5e-9;
+    CHECK(w.integrated_flux_kg == doctest::Approx(dm).epsilon(1e-12));
+    const double s = 1 + dm / 2e-12;
+    CHECK(w.fluid.mass[0] == doctest::Approx(1e-12 * s).epsilon(1e-14));
+    CHECK(w.fluid.rho[1] == doctest::Approx(1000 * s).epsilon(1e-14));
+}
