@@ -48,6 +48,42 @@ inline KernelValue wendlandC2Kernel(double r, double h) {
     return {a * t3 * t * (2.0 * q + 1.0), a / (h * h) * (-5.0 * t3)};
 }
 
+// The same kernels with the h-dependent constants computed once, for the per-pair loop of every step
+// (a division per pair costs as much as the polynomial).
+class KernelEvaluator {
+public:
+    KernelEvaluator(KernelType k, double h) : type_(k), inv_h_(1.0 / h) {
+        const double norm = k == KernelType::Quartic       ? 15.0 / (7.0 * std::numbers::pi)
+                            : k == KernelType::CubicSpline ? 10.0 / (7.0 * std::numbers::pi)
+                                                           : 7.0 / (4.0 * std::numbers::pi);
+        a_w_ = norm * inv_h_ * inv_h_;
+        a_g_ = a_w_ * inv_h_ * inv_h_;
+    }
+    KernelValue operator()(double r) const {
+        const double q = r * inv_h_;
+        if (q >= 2.0) return {0.0, 0.0};
+        switch (type_) {
+        case KernelType::CubicSpline:
+            if (q < 1.0) return {a_w_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q), a_g_ * (-3.0 + 2.25 * q)};
+            else {
+                const double t = 2.0 - q;
+                return {a_w_ * 0.25 * t * t * t, a_g_ * (-0.75 * t * t / q)};
+            }
+        case KernelType::WendlandC2: {
+            const double t = 1.0 - 0.5 * q, t3 = t * t * t;
+            return {a_w_ * t3 * t * (2.0 * q + 1.0), a_g_ * (-5.0 * t3)};
+        }
+        case KernelType::Quartic: break;
+        }
+        return {a_w_ * (2.0 / 3.0 - 9.0 / 8.0 * q * q + 19.0 / 24.0 * q * q * q - 5.0 / 32.0 * q * q * q * q),
+                a_g_ * (-9.0 / 4.0 + 19.0 / 8.0 * q - 5.0 / 8.0 * q * q)};
+    }
+
+private:
+    KernelType type_;
+    double inv_h_, a_w_, a_g_;
+};
+
 inline KernelValue evaluateKernel(KernelType k, double r, double h) {
     switch (k) {
     case KernelType::CubicSpline: return cubicSplineKernel(r, h);

@@ -99,8 +99,8 @@ void NeighbourSearch::rebuild(World& world) {
 void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
     const auto& f = world.fluid;
     auto& p = world.fluid_pairs;
-    p.i.clear();
-    p.j.clear();
+    p.list_i.clear();
+    p.list_j.clear();
     const double c2 = cutoff_m * cutoff_m;
     // Half stencil: own cell (j > i) and four of the eight neighbour cells, so each pair appears once.
     static constexpr int kStencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
@@ -113,8 +113,8 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
                     const std::uint32_t b = cell_particles_[t];
                     const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
                     if (dx * dx + dy * dy < c2) {
-                        p.i.push_back(std::min(a, b));
-                        p.j.push_back(std::max(a, b));
+                        p.list_i.push_back(std::min(a, b));
+                        p.list_j.push_back(std::max(a, b));
                     }
                 }
                 for (const auto& st : kStencil) {
@@ -125,20 +125,18 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
                         const std::uint32_t b = cell_particles_[t];
                         const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
                         if (dx * dx + dy * dy < c2) {
-                            p.i.push_back(std::min(a, b));
-                            p.j.push_back(std::max(a, b));
+                            p.list_i.push_back(std::min(a, b));
+                            p.list_j.push_back(std::max(a, b));
                         }
                     }
                 }
             }
         }
     }
-    const std::size_t n = p.i.size();
-    p.dx.resize(n);
-    p.dy.resize(n);
-    p.r2.resize(n);
-    p.w.resize(n);
-    p.grad.resize(n);
+    // Reserve the active arrays for the whole list, so the per-step refresh never allocates.
+    const std::size_t n = p.list_i.size();
+    for (auto* v : {&p.i, &p.j}) v->reserve(n);
+    for (auto* v : {&p.dx, &p.dy, &p.r2, &p.w, &p.grad}) v->reserve(n);
 }
 
 void NeighbourSearch::buildContactPairs(World& world, double cutoff_m) {
@@ -197,19 +195,31 @@ void NeighbourSearch::refreshFluidPairs(World& world) const {
     const auto& f = world.fluid;
     auto& p = world.fluid_pairs;
     const double h = world.smoothing_length_m;
-    const std::size_t n = p.i.size();
-    const KernelType kt = world.kernel;
+    const double support2 = 4.0 * h * h;
+    const KernelEvaluator kernel(world.kernel, h);
+    // Keep only the pairs inside the support now, so that every effect's pair loop skips the skin pairs.
+    const std::size_t n = p.list_i.size();
+    for (auto* v : {&p.i, &p.j}) v->resize(n);  // within capacity: no allocation
+    for (auto* v : {&p.dx, &p.dy, &p.r2, &p.w, &p.grad}) v->resize(n);
+    std::size_t active = 0;
     for (std::size_t q = 0; q < n; ++q) {
-        const std::uint32_t a = p.i[q], b = p.j[q];
+        const std::uint32_t a = p.list_i[q], b = p.list_j[q];
         const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
         const double r2 = dx * dx + dy * dy;
-        const KernelValue kv = evaluateKernel(kt, std::sqrt(r2), h);
-        p.dx[q] = dx;
-        p.dy[q] = dy;
-        p.r2[q] = r2;
-        p.w[q] = kv.w;
-        p.grad[q] = kv.grad_factor;
+        if (r2 >= support2) continue;
+        const KernelValue kv = kernel(std::sqrt(r2));
+        p.i[active] = a;
+        p.j[active] = b;
+        p.dx[active] = dx;
+        p.dy[active] = dy;
+        p.r2[active] = r2;
+        p.w[active] = kv.w;
+        p.grad[active] = kv.grad_factor;
+        ++active;
     }
+    p.i.resize(active);
+    p.j.resize(active);
+    for (auto* v : {&p.dx, &p.dy, &p.r2, &p.w, &p.grad}) v->resize(active);
 }
 
 void NeighbourSearch::refreshNearWall(World& world) const {

@@ -45,9 +45,11 @@ struct FluidState {
     std::size_t size() const { return x.size(); }
 };
 
-// Fluid-fluid pairs within the Verlet list, with the kernel evaluated at the current positions.
+// Fluid-fluid pairs: the Verlet list (all pairs within 2h + skin at the last rebuild) and, refreshed every
+// step, the pairs of it that are within 2h now, with the kernel evaluated at the current positions.
 struct FluidPairs {
-    std::vector<std::uint32_t> i, j;
+    std::vector<std::uint32_t> list_i, list_j;   // Verlet list
+    std::vector<std::uint32_t> i, j;             // active pairs (i < j), r < 2h
     std::vector<double> dx, dy;        // r_ij = r_i - r_j [m]
     std::vector<double> r2;            // |r_ij|^2 [m^2]
     std::vector<double> w, grad;       // W [m^-2] and (dW/dr)/r [m^-4]; zero beyond 2h

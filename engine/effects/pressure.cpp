@@ -32,21 +32,26 @@ public:
     }
 
 private:
-    void computePressure(World& world) const {
+    void computePressure(World& world) {
         auto& f = world.fluid;
         const double k_over_rho0 = bulk_Pa_ / world.rest_density_kg_m3;
-        for (std::size_t a = 0; a < f.size(); ++a) f.pressure[a] = k_over_rho0 * f.rho_pred[a] - bulk_Pa_;
+        // Per particle: P_a, and m_a (P_a + p_b)/rho_a^2 so the pair loop needs no division.
+        mass_p_over_rho2_.resize(f.size());
+        for (std::size_t a = 0; a < f.size(); ++a) {
+            f.pressure[a] = k_over_rho0 * f.rho_pred[a] - bulk_Pa_;
+            mass_p_over_rho2_[a] = f.mass[a] * (f.pressure[a] + background_Pa_) / (f.rho_pred[a] * f.rho_pred[a]);
+        }
     }
     void applyForces(World& world) const {
         auto& f = world.fluid;
         const auto& p = world.fluid_pairs;
         const double inv_h = 1.0 / world.height_m;
+        const double* mp = mass_p_over_rho2_.data();
         for (std::size_t q = 0; q < p.i.size(); ++q) {
             const std::uint32_t a = p.i[q], b = p.j[q];
-            const double ra = f.rho_pred[a], rb = f.rho_pred[b];
-            const double term = (f.pressure[a] + background_Pa_) / (ra * ra) + (f.pressure[b] + background_Pa_) / (rb * rb);
-            // Force on a along r_ab; the pair force is antisymmetric (m_a mu_b = m_b mu_a), so momentum is exact.
-            const double s = -f.mass[a] * f.mass[b] * inv_h * term * p.grad[q];
+            // m_a mu_b ((P_a+p_b)/rho_a^2 + (P_b+p_b)/rho_b^2) = (m_b * mp_a + m_a * mp_b) / H.
+            // Force on a along r_ab; the pair force is antisymmetric, so linear momentum is exact.
+            const double s = -(f.mass[b] * mp[a] + f.mass[a] * mp[b]) * inv_h * p.grad[q];
             const double fx = s * p.dx[q], fy = s * p.dy[q];
             f.fx[a] += fx;
             f.fy[a] += fy;
@@ -78,6 +83,7 @@ private:
         }
     }
     double bulk_Pa_ = 0, background_Pa_ = 0;
+    std::vector<double> mass_p_over_rho2_;  // m_a (P_a + p_b) / rho_a^2 [kg Pa m^6 kg^-2], per step
 };
 
 const std::vector<ParamSpec>& specs() {
