@@ -13,6 +13,8 @@
 #include "engine/input_error.hpp"
 #include "engine/output/run_outputs.hpp"
 #include "engine/protocol.hpp"
+#include "engine/runner.hpp"
+#include "engine/state_file.hpp"
 #include "engine/scene.hpp"
 #include "engine/simulation.hpp"
 
@@ -21,32 +23,25 @@ namespace cellsim::app {
 namespace {
 
 struct RunArgs {
-    std::string scene, out;
+    std::string scene, out, save_state, load_state;
     double until_s = -1;
     bool steady = false;
     bool allow_unstable_dt = false;
     std::vector<std::string> params;
 };
 
-// A state that can no longer be trusted: say which check failed, where, when.
-std::string unstableDiagnosis(const Measurements& m) {
-    std::ostringstream o;
-    if (!m.finite) o << "non-finite position, velocity or density";
-    else if (m.fluid_outside > 0) o << m.fluid_outside << " fluid particles outside the wall polygon";
-    else if (m.wall_self_intersects) o << "the wall polygon crosses itself";
-    o << " at step " << m.step << ", t = " << m.time_s << " s";
-    return o.str();
-}
-
-bool healthy(const Measurements& m) { return m.finite && m.fluid_outside == 0 && !m.wall_self_intersects; }
-
 int runScene(const RunArgs& a) {
     namespace fs = std::filesystem;
     const auto wall_start = std::chrono::steady_clock::now();
     Scene scene = loadScene(resolveScene(a.scene));
     for (const auto& p : a.params) applyOverride(scene, p);
-    Simulation sim(std::move(scene), SimulationOptions{a.allow_unstable_dt});
-    Protocol protocol(sim);
+    Runner runner(std::move(scene), SimulationOptions{a.allow_unstable_dt});
+    if (!a.load_state.empty()) runner.load(a.load_state);
+    Simulation& sim = runner.sim();
+    const RunTarget target{a.until_s, a.steady};
+    if (target.reached(sim, runner.protocol()))
+        throw InputError("--until " + std::to_string(a.until_s) + " s: the loaded state is already at t = " +
+                         std::to_string(sim.world().time_s) + " s");
 
     std::error_code ec;
     fs::create_directories(a.out, ec);
@@ -60,60 +55,64 @@ int runScene(const RunArgs& a) {
 
     TimeseriesWriter timeseries((out / "timeseries.csv").string());
     const double interval = sim.scene().table("output").real("timeseries_interval_s");
-    Measurements m = sim.measure();
-    timeseries.write(m);
-    double next_row = interval;
-    const std::uint64_t target_steps =
-        a.until_s >= 0 ? static_cast<std::uint64_t>(std::llround(a.until_s / sim.world().dt_s)) : ~0ull;
+    timeseries.write(runner.last());
+    // Rows fall on multiples of the interval since the scene began (also after --load-state).
+    double next_row = interval > 0 ? (std::floor(sim.world().time_s / interval + 1e-9) + 1) * interval : 0;
     Progress progress("cellsim run " + sim.scene().name);
-    std::string stop = a.steady ? "protocol complete" : "until";
-    int status = 0;
-    while (true) {
-        if (a.steady && protocol.done()) break;
-        if (sim.world().step >= target_steps) break;
-        const std::uint64_t left = target_steps - sim.world().step;
-        if (!protocol.done()) {
-            protocol.advance(left);
-            m = protocol.last();
-        } else {
-            sim.run(std::min<std::uint64_t>(protocol.sampleSteps(), left));
-            m = sim.measure();
-        }
-        if (!healthy(m)) {
-            stop = "unstable: " + unstableDiagnosis(m);
-            std::fprintf(stderr, "\ncellsim run: stopped, %s\n", stop.c_str() + 10);
-            status = 3;
-            break;
-        }
+    const std::uint64_t start_step = sim.world().step;
+    const std::uint64_t target_steps = a.until_s >= 0 ? static_cast<std::uint64_t>(std::llround(a.until_s / sim.world().dt_s)) : 0;
+    while (runner.advance(target)) {
+        const Measurements& m = runner.last();
         if (m.time_s >= next_row * (1 - 1e-9)) {
             timeseries.write(m);
             next_row += interval;
         }
         const std::size_t nstages = sim.scene().stages.size();
-        const double fraction = a.steady ? static_cast<double>(protocol.stageIndex()) / static_cast<double>(nstages)
-                                         : static_cast<double>(sim.world().step) / static_cast<double>(target_steps);
+        const double fraction =
+            a.steady ? static_cast<double>(runner.protocol().stageIndex()) / static_cast<double>(nstages)
+                     : static_cast<double>(sim.world().step - start_step) / static_cast<double>(target_steps - start_step);
         std::ostringstream d;
         d.precision(4);
         d << "t " << m.time_s * 1e6 << " us  turgor " << m.turgor_Pa / 1e3 << " kPa  stage "
-          << std::min(protocol.stageIndex() + 1, nstages) << "/" << nstages;
+          << std::min(runner.protocol().stageIndex() + 1, nstages) << "/" << nstages;
         progress.update(fraction, d.str());
     }
     progress.finish();
+    const Measurements& m = runner.last();
     timeseries.write(m);
     timeseries.commit();
 
     RunInfo info;
     info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    info.stop_reason = stop;
+    int status = 0;
+    std::vector<std::string> written = {(out / "timeseries.csv").string()};
+    if (!runner.healthy()) {
+        // Stop with a diagnosis and keep the last good state; nothing non-finite is written out.
+        info.stop_reason = "unstable: " + runner.failure().message;
+        const std::string state = (out / "last_good.state").string();
+        writeStateFile(state, runner.lastGoodState());
+        written.push_back(state);
+        std::fprintf(stderr, "cellsim run: stopped, %s\nlast good state (t = %.6g s) saved to %s\n",
+                     runner.failure().message.c_str(), m.time_s, state.c_str());
+        status = 3;
+    } else {
+        info.stop_reason = a.steady ? "protocol complete" : "until";
+        if (!a.save_state.empty()) {
+            runner.save(a.save_state);
+            written.push_back(a.save_state);
+        }
+    }
+    const Protocol& protocol = runner.protocol();
     info.steady = protocol.done() ? (!protocol.records().empty() && protocol.records().back().steady) : protocol.steady();
     writeFileAtomic((out / "stages.csv").string(), stagesCsv(protocol.records(), sim.world().height_m));
-    writeFileAtomic((out / "summary.json").string(), summaryJson(sim, protocol, m, info));
+    writeFileAtomic((out / "summary.json").string(), summaryJson(sim, protocol, m, runner.health(), info));
+    written.push_back((out / "stages.csv").string());
+    written.push_back((out / "summary.json").string());
     for (const auto& n : protocol.notes()) std::fprintf(stderr, "note: %s\n", n.c_str());
     std::fprintf(stderr, "%s: %llu steps, %.3g s simulated, %.2f s wall, turgor %.4g Pa, steady %s\n",
                  sim.scene().name.c_str(), static_cast<unsigned long long>(sim.world().step), sim.world().time_s,
                  info.wall_time_s, m.turgor_Pa, info.steady ? "yes" : "no");
-    std::printf("wrote %s (one row per %.3g s)\nwrote %s (one row per stage)\nwrote %s\n",
-                (out / "timeseries.csv").c_str(), interval, (out / "stages.csv").c_str(), (out / "summary.json").c_str());
+    for (const auto& w : written) std::printf("wrote %s\n", w.c_str());
     return status;
 }
 
@@ -129,6 +128,9 @@ std::function<int()> addRunCommand(CLI::App& app) {
     until->excludes(steady);
     cmd->add_option("--param", args->params, "override a parameter: table.key=value (repeatable)");
     cmd->add_option("--out", args->out, "output directory (created)")->required();
+    cmd->add_option("--save-state", args->save_state, "write the final state here (binary, versioned, checksummed)");
+    cmd->add_option("--load-state", args->load_state,
+                    "continue from a state saved by --save-state; --until stays the time since the scene began");
     cmd->add_flag("--allow-unstable-dt", args->allow_unstable_dt,
                   "run even when dt exceeds the stability limit (to test the health monitors)");
     return [cmd, args]() -> int {

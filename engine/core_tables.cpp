@@ -1,5 +1,6 @@
 // Parameters that belong to no effect: the geometry of the cell, the numerics of the step, the steady-state
 // criterion and the output cadence. Values and sources: MODEL §1, §5, §6.3 and Appendix A.
+#include "engine/health.hpp"
 #include "engine/scene.hpp"
 
 namespace cellsim {
@@ -67,6 +68,7 @@ const std::vector<std::pair<std::string, const std::vector<ParamSpec>*>>& coreTa
         {"numerics", &numericsSpecs()},
         {"steady_state", &steadySpecs()},
         {"output", &outputSpecs()},
+        {"health", &healthSpecs()},
     };
     return t;
 }

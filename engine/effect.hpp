@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/param.hpp"
+#include "engine/state_archive.hpp"
 #include "engine/world.hpp"
 
 namespace cellsim {
@@ -37,6 +38,8 @@ public:
     virtual void run(Phase phase, World& world) = 0;
     // The stability limit this effect imposes on dt (MODEL §5.3); infinite when it imposes none.
     virtual StepLimit stepLimit(const World&) const { return {}; }
+    // State the effect keeps besides its parameters (saved and restored with the simulation state).
+    virtual void serializeState(StateArchive&) {}
 
     const ParamSet& params() const { return params_; }
     ParamSet& params() { return params_; }

@@ -113,24 +113,20 @@ bool pointInPolygon(const Polygon& p, double x, double y) {
     return inside;
 }
 
-bool selfIntersects(const Polygon& p) {
-    const std::size_t n = p.size();
-    auto orient = [&](double ax, double ay, double bx, double by, double cx, double cy) {
-        const double v = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+bool edgesCross(const Polygon& p, std::size_t i, std::size_t j) {
+    const std::size_t n = p.size(), i1 = (i + 1) % n, j1 = (j + 1) % n;
+    auto orient = [&](std::size_t a, std::size_t b, std::size_t c) {
+        const double v = (p.x[b] - p.x[a]) * (p.y[c] - p.y[a]) - (p.y[b] - p.y[a]) * (p.x[c] - p.x[a]);
         return (v > 0) - (v < 0);
     };
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t i1 = (i + 1) % n;
-        for (std::size_t j = i + 2; j < n; ++j) {
-            const std::size_t j1 = (j + 1) % n;
-            if (j1 == i) continue;  // adjacent across the closure
-            const int o1 = orient(p.x[i], p.y[i], p.x[i1], p.y[i1], p.x[j], p.y[j]);
-            const int o2 = orient(p.x[i], p.y[i], p.x[i1], p.y[i1], p.x[j1], p.y[j1]);
-            const int o3 = orient(p.x[j], p.y[j], p.x[j1], p.y[j1], p.x[i], p.y[i]);
-            const int o4 = orient(p.x[j], p.y[j], p.x[j1], p.y[j1], p.x[i1], p.y[i1]);
-            if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-        }
-    }
+    return orient(i, i1, j) * orient(i, i1, j1) < 0 && orient(j, j1, i) * orient(j, j1, i1) < 0;
+}
+
+bool selfIntersects(const Polygon& p) {
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 2; j < n; ++j)
+            if ((j + 1) % n != i && edgesCross(p, i, j)) return true;
     return false;
 }
 

@@ -24,5 +24,6 @@ EllipseAxes ellipseAxes(const Polygon& p);        // from polygon moments via Gr
 
 bool pointInPolygon(const Polygon& p, double x, double y);  // even-odd rule
 bool selfIntersects(const Polygon& p);            // any two non-adjacent edges cross
+bool edgesCross(const Polygon& p, std::size_t i, std::size_t j);  // edges i -> i+1 and j -> j+1 cross properly
 
 }  // namespace cellsim

@@ -60,9 +60,18 @@ public:
         a_g_ = a_w_ * inv_h_ * inv_h_;
     }
     KernelValue operator()(double r) const {
+        switch (type_) {
+        case KernelType::CubicSpline: return evaluate<KernelType::CubicSpline>(r);
+        case KernelType::WendlandC2: return evaluate<KernelType::WendlandC2>(r);
+        case KernelType::Quartic: break;
+        }
+        return evaluate<KernelType::Quartic>(r);
+    }
+    template <KernelType K>
+    KernelValue evaluate(double r) const {
         const double q = r * inv_h_;
         if (q >= 2.0) return {0.0, 0.0};
-        switch (type_) {
+        switch (K) {
         case KernelType::CubicSpline:
             if (q < 1.0) return {a_w_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q), a_g_ * (-3.0 + 2.25 * q)};
             else {

@@ -24,6 +24,14 @@ void updateVirtualBeads(World& world) {
     }
 }
 
+void NeighbourSearch::serialize(StateArchive& ar) {
+    ar.io(valid_);
+    ar.io(rebuilds_);
+    ar.io(built_h_m_);
+    ar.io(skin_m_);
+    for (auto* v : {&fluid_x0_, &fluid_y0_, &wall_x0_, &wall_y0_}) ar.io(*v);
+}
+
 void NeighbourSearch::update(World& world) {
     updateVirtualBeads(world);
     if (!valid_ || world.smoothing_length_m != built_h_m_ || movedTooFar(world)) rebuild(world);
@@ -133,10 +141,12 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
             }
         }
     }
-    // Reserve the active arrays for the whole list, so the per-step refresh never allocates.
+    // Size the active arrays for the whole list once per rebuild: the per-step refresh fills a prefix.
     const std::size_t n = p.list_i.size();
-    for (auto* v : {&p.i, &p.j}) v->reserve(n);
-    for (auto* v : {&p.dx, &p.dy, &p.r2, &p.w, &p.grad}) v->reserve(n);
+    for (auto* v : {&p.i, &p.j}) v->resize(n);
+    for (auto* v : {&p.dx, &p.dy, &p.r2, &p.grad}) v->resize(n);
+    p.w.resize(world.request.kernel_values ? n : 0);
+    p.count = 0;
 }
 
 void NeighbourSearch::buildContactPairs(World& world, double cutoff_m) {
@@ -191,35 +201,51 @@ void NeighbourSearch::buildWallPairs(World& world, double cutoff_m) {
     }
 }
 
-void NeighbourSearch::refreshFluidPairs(World& world) const {
-    const auto& f = world.fluid;
-    auto& p = world.fluid_pairs;
-    const double h = world.smoothing_length_m;
+namespace {
+
+// Refreshes the active pairs for one kernel type (a template, so the kernel's branch is resolved once).
+template <KernelType K, bool WithW>
+std::size_t refreshPairs(const FluidState& f, FluidPairs& p, double h) {
     const double support2 = 4.0 * h * h;
-    const KernelEvaluator kernel(world.kernel, h);
-    // Keep only the pairs inside the support now, so that every effect's pair loop skips the skin pairs.
+    const KernelEvaluator kernel(K, h);
     const std::size_t n = p.list_i.size();
-    for (auto* v : {&p.i, &p.j}) v->resize(n);  // within capacity: no allocation
-    for (auto* v : {&p.dx, &p.dy, &p.r2, &p.w, &p.grad}) v->resize(n);
     std::size_t active = 0;
     for (std::size_t q = 0; q < n; ++q) {
         const std::uint32_t a = p.list_i[q], b = p.list_j[q];
         const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
         const double r2 = dx * dx + dy * dy;
-        if (r2 >= support2) continue;
-        const KernelValue kv = kernel(std::sqrt(r2));
+        if (r2 >= support2) continue;  // a skin pair: not inside the support this step
+        const KernelValue kv = kernel.evaluate<K>(std::sqrt(r2));
         p.i[active] = a;
         p.j[active] = b;
         p.dx[active] = dx;
         p.dy[active] = dy;
         p.r2[active] = r2;
-        p.w[active] = kv.w;
+        if constexpr (WithW) p.w[active] = kv.w;
         p.grad[active] = kv.grad_factor;
         ++active;
     }
-    p.i.resize(active);
-    p.j.resize(active);
-    for (auto* v : {&p.dx, &p.dy, &p.r2, &p.w, &p.grad}) v->resize(active);
+    return active;
+}
+
+template <bool WithW>
+std::size_t refreshPairsFor(KernelType k, const FluidState& f, FluidPairs& p, double h) {
+    switch (k) {
+    case KernelType::CubicSpline: return refreshPairs<KernelType::CubicSpline, WithW>(f, p, h);
+    case KernelType::WendlandC2: return refreshPairs<KernelType::WendlandC2, WithW>(f, p, h);
+    case KernelType::Quartic: break;
+    }
+    return refreshPairs<KernelType::Quartic, WithW>(f, p, h);
+}
+
+}  // namespace
+
+void NeighbourSearch::refreshFluidPairs(World& world) const {
+    // Keep only the pairs inside the support now, so that every effect's pair loop skips the skin pairs.
+    auto& p = world.fluid_pairs;
+    const double h = world.smoothing_length_m;
+    p.count = world.request.kernel_values ? refreshPairsFor<true>(world.kernel, world.fluid, p, h)
+                                          : refreshPairsFor<false>(world.kernel, world.fluid, p, h);
 }
 
 void NeighbourSearch::refreshNearWall(World& world) const {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/state_archive.hpp"
 #include "engine/world.hpp"
 
 namespace cellsim {
@@ -19,6 +20,7 @@ public:
 
     void forceRebuild() { valid_ = false; }
     std::uint64_t rebuilds() const { return rebuilds_; }
+    void serialize(StateArchive& ar);  // the list's reference positions (the lists live in the world)
     double skin() const { return skin_m_; }
 
 private:

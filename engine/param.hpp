@@ -46,6 +46,7 @@ public:
     // Set by index; the caller has validated type and range (see validate()).
     void setNumber(int index, double v) { values_[index] = v; }
     double number(int index) const { return values_[index]; }
+    std::vector<double>& values() { return values_; }
 
     // Checks v against spec i; returns an empty string when valid, else "expected ... " text.
     static std::string validateNumber(const ParamSpec& s, double v);

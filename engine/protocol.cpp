@@ -63,11 +63,45 @@ void Protocol::endStage(bool steady) {
     stage_started_ = false;
 }
 
+void Protocol::serialize(StateArchive& ar) {
+    std::uint64_t stage = stage_;
+    ar.io(stage);
+    stage_ = stage;
+    ar.io(stage_started_);
+    ar.io(stage_start_s_);
+    ar.io(ramp_from_);
+    detector_.serialize(ar);
+    ar.ioPod(last_);
+    std::uint64_t n = records_.size();
+    ar.io(n);
+    records_.resize(n);
+    for (auto& r : records_) {
+        std::uint64_t idx = r.index;
+        ar.io(idx);
+        r.index = idx;
+        ar.io(r.label);
+        ar.io(r.start_s);
+        ar.io(r.end_s);
+        ar.io(r.steady);
+        ar.ioPod(r.end);
+    }
+    ar.ioPod(fresh_);
+    std::uint64_t nn = notes_.size();
+    ar.io(nn);
+    notes_.resize(nn);
+    for (auto& s : notes_) ar.io(s);
+}
+
 bool Protocol::advance(std::uint64_t max_steps) {
     if (done()) return false;
     if (!stage_started_) beginStage();
     const Stage& st = stages()[stage_];
-    sim_.run(std::min(sample_steps_, max_steps));
+    // Samples fall on fixed steps (multiples of the interval since the scene began), whatever the caller's
+    // stopping time, so a run continued from a saved state follows exactly the same schedule.
+    const std::uint64_t to_sample = sample_steps_ - sim_.world().step % sample_steps_;
+    sim_.run(std::min(to_sample, max_steps));
+    just_sampled_ = sim_.world().step % sample_steps_ == 0;
+    if (!just_sampled_) return true;
     const double elapsed = sim_.world().time_s - stage_start_s_;
     const bool ramping = st.ramp_s > 0 && elapsed < st.ramp_s;
     if (st.ramp_s > 0) applyRamp(std::min(1.0, elapsed / st.ramp_s));

@@ -33,12 +33,14 @@ public:
     bool done() const { return stage_ >= stages().size(); }
 
     const Measurements& last() const { return last_; }
+    bool justSampled() const { return just_sampled_; }  // the last advance() ended on a measurement
     bool steady() const { return detector_.steady(); }
     std::size_t stageIndex() const { return stage_; }
     const std::vector<StageRecord>& records() const { return records_; }
     const FreshReference& fresh() const { return fresh_; }
     const std::vector<std::string>& notes() const { return notes_; }  // clamps and other warnings
     std::uint64_t sampleSteps() const { return sample_steps_; }
+    void serialize(StateArchive& ar);  // stage, ramp origin, steady window, records (state files)
 
 private:
     const std::vector<Stage>& stages() const { return sim_.scene().stages; }
@@ -50,6 +52,7 @@ private:
     std::uint64_t sample_steps_;
     std::size_t stage_ = 0;
     bool stage_started_ = false;
+    bool just_sampled_ = false;
     double stage_start_s_ = 0;
     std::vector<double> ramp_from_;  // values at the stage start, per change
     SteadyStateDetector detector_;

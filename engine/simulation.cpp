@@ -7,6 +7,7 @@
 
 #include "engine/input_error.hpp"
 #include "engine/setup.hpp"
+#include "engine/world_state.hpp"
 
 namespace cellsim {
 
@@ -115,6 +116,37 @@ void Simulation::step() {
     world_.first_step = false;
     world_.step++;
     world_.time_s = static_cast<double>(world_.step) * world_.dt_s;
+}
+
+void Simulation::serialize(StateArchive& ar) {
+    ar.expect(scene_.name, "scene name");
+    ar.expect(static_cast<std::uint64_t>(world_.fluid.size()), "number of fluid particles");
+    ar.expect(static_cast<std::uint64_t>(world_.wall.size()), "number of wall beads");
+    ar.expect(static_cast<std::uint64_t>(effects_.size()), "number of effects");
+    cellsim::serialize(ar, world_);
+    for (std::size_t i = 0; i < effects_.size(); ++i) {
+        ar.expect(effect_names_[i], "effect list");
+        ar.expect(static_cast<std::uint64_t>(effects_[i]->params().values().size()), "effect parameter count");
+        ar.io(effects_[i]->params().values());
+        effects_[i]->serializeState(ar);
+        ar.io(effect_stats_[i].calls);
+        ar.io(effect_stats_[i].seconds);
+    }
+    for (double& s : phase_seconds_) ar.io(s);
+    if (!ar.saving()) {
+        // Re-derive the effects' constants from the loaded parameters, then restore the lists' reference
+        // positions (configure asks for a rebuild, which would reorder pairs and break bit-exact continuation).
+        world_.request = NeighbourRequest{};
+        for (auto& e : effects_) e->configure(world_);
+    }
+    neighbours_.serialize(ar);
+}
+
+std::uint64_t Simulation::stateHash() const {
+    StateArchive ar = StateArchive::writer();
+    World copy = world_;
+    cellsim::serialize(ar, copy);
+    return fnv1a64(ar.bytes().data(), ar.bytes().size());
 }
 
 Effect* Simulation::effect(const std::string& name) const {

@@ -60,6 +60,11 @@ public:
     const std::array<double, kPhaseCount>& phaseSeconds() const { return phase_seconds_; }
     const NeighbourSearch& neighbours() const { return neighbours_; }
 
+    // Everything that evolves: world, effect parameters and internal state, neighbour lists, counters.
+    // Loading requires the same scene (names and counts are checked).
+    void serialize(StateArchive& ar);
+    std::uint64_t stateHash() const;  // FNV-1a of the serialized world (determinism checks)
+
 private:
     Effect* effect(const std::string& name) const;
     void configureAll();

@@ -10,6 +10,15 @@ SteadyStateDetector::SteadyStateDetector(const ParamSet& t, bool exchange_on)
       psi_tol_(t.real("potential_tolerance_Pa")), ke_ratio_(t.real("kinetic_ratio")),
       ke_floor_(t.real("kinetic_floor_J")), exchange_(exchange_on) {}
 
+void SteadyStateDetector::serialize(StateArchive& ar) {
+    ar.io(steady_);
+    std::vector<double> flat;
+    for (const Sample& s : window_) flat.insert(flat.end(), {s.t, s.mass, s.area});
+    ar.io(flat);
+    window_.clear();
+    for (std::size_t i = 0; i + 2 < flat.size(); i += 3) window_.push_back({flat[i], flat[i + 1], flat[i + 2]});
+}
+
 bool SteadyStateDetector::add(const Measurements& m) {
     window_.push_back({m.time_s, m.mass_kg, m.area_m2});
     while (window_.size() > 2 && window_[1].t <= m.time_s - window_s_) window_.pop_front();

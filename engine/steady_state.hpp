@@ -6,6 +6,7 @@
 
 #include "engine/diagnostics.hpp"
 #include "engine/param.hpp"
+#include "engine/state_archive.hpp"
 
 namespace cellsim {
 
@@ -18,6 +19,7 @@ public:
     bool add(const Measurements& m);
     void reset() { window_.clear(); }
     bool steady() const { return steady_; }
+    void serialize(StateArchive& ar);
 
 private:
     struct Sample {

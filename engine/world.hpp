@@ -49,10 +49,11 @@ struct FluidState {
 // step, the pairs of it that are within 2h now, with the kernel evaluated at the current positions.
 struct FluidPairs {
     std::vector<std::uint32_t> list_i, list_j;   // Verlet list
-    std::vector<std::uint32_t> i, j;             // active pairs (i < j), r < 2h
+    std::vector<std::uint32_t> i, j;             // active pairs (i < j), r < 2h: the first `count` entries
+    std::size_t count = 0;                       // number of active pairs
     std::vector<double> dx, dy;        // r_ij = r_i - r_j [m]
     std::vector<double> r2;            // |r_ij|^2 [m^2]
-    std::vector<double> w, grad;       // W [m^-2] and (dW/dr)/r [m^-4]; zero beyond 2h
+    std::vector<double> w, grad;       // W [m^-2] (only when requested) and (dW/dr)/r [m^-4]
 };
 
 // Fluid particle to wall centre pairs; centre c < N_w is wall bead c, c >= N_w is virtual bead c - N_w.
@@ -70,6 +71,7 @@ struct NeighbourRequest {
     bool fluid_pairs = false;
     bool contact_pairs = false;
     bool wall_pairs = false;
+    bool kernel_values = false;    // W itself (not only its gradient) for every fluid pair
     double contact_cutoff_m = 0;   // fluid to wall centre (also 2h for the near-wall flag)
     double wall_cutoff_m = 0;      // wall bead to wall bead
 };

@@ -61,6 +61,7 @@ inline void allFluidPairs(World& w) {
             p.w.push_back(kv.w);
             p.grad.push_back(kv.grad_factor);
         }
+    p.count = p.i.size();
 }
 
 }  // namespace cellsim::test

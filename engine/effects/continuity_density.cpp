@@ -14,7 +14,7 @@ public:
         auto& f = world.fluid;
         const auto& p = world.fluid_pairs;
         const double inv_h = 1.0 / world.height_m;
-        for (std::size_t q = 0; q < p.i.size(); ++q) {
+        for (std::size_t q = 0; q < p.count; ++q) {
             const std::uint32_t a = p.i[q], b = p.j[q];
             // v_ab . grad_a W_ab = (v_ab . r_ab) (dW/dr)/r; the same for b (both factors change sign).
             const double vr = (f.vx_pred[a] - f.vx_pred[b]) * p.dx[q] + (f.vy_pred[a] - f.vy_pred[b]) * p.dy[q];

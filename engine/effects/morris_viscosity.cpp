@@ -17,7 +17,7 @@ public:
         const auto& p = world.fluid_pairs;
         const double inv_h = 1.0 / world.height_m;
         const double eps2 = 0.01 * world.smoothing_length_m * world.smoothing_length_m;
-        for (std::size_t q = 0; q < p.i.size(); ++q) {
+        for (std::size_t q = 0; q < p.count; ++q) {
             const std::uint32_t a = p.i[q], b = p.j[q];
             // r_ab . grad_a W_ab = r^2 (dW/dr)/r  (< 0): the force opposes the relative velocity.
             const double s = f.mass[a] * f.mass[b] * inv_h * 2.0 * eta_Pa_s_ * p.r2[q] * p.grad[q] /

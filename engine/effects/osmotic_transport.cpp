@@ -54,6 +54,10 @@ public:
         world.last_flux_kg_s = flux_kg_s;
         world.osmotic_potential_Pa = pi;
     }
+    void serializeState(StateArchive& ar) override {
+        ar.io(m_ref_kg_);
+        ar.io(vant_hoff_);
+    }
     StepLimit stepLimit(const World& world) const override {
         // Explicit exchange: a mass step dM/M changes P by about -K dM/M, which feeds back through the flux;
         // the update is stable for Lp A_w K dt / V < 2, i.e. dt < 2 V/(Lp A_w K) = 2 A/(Lp L K) (L wall length).

@@ -47,7 +47,7 @@ private:
         const auto& p = world.fluid_pairs;
         const double inv_h = 1.0 / world.height_m;
         const double* mp = mass_p_over_rho2_.data();
-        for (std::size_t q = 0; q < p.i.size(); ++q) {
+        for (std::size_t q = 0; q < p.count; ++q) {
             const std::uint32_t a = p.i[q], b = p.j[q];
             // m_a mu_b ((P_a+p_b)/rho_a^2 + (P_b+p_b)/rho_b^2) = (m_b * mp_a + m_a * mp_b) / H.
             // Force on a along r_ab; the pair force is antisymmetric, so linear momentum is exact.

@@ -70,6 +70,10 @@ public:
         }
         world.wall_elastic_energy_J += energy;
     }
+    void serializeState(StateArchive& ar) override {
+        ar.io(captured_);
+        ar.io(rest_initial_);
+    }
     StepLimit stepLimit(const World& world) const override {
         // Zig-zag mode: bead displacement u changes each turning angle by 4u/l0, so the effective bead
         // stiffness is 16 k_b / l0^2 and dt < 2/omega = (l0/2) sqrt(m_w / k_b).

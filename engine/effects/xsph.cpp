@@ -15,6 +15,7 @@ public:
     void configure(World& world) override {
         eps_ = params_.real("epsilon");
         world.request.fluid_pairs = true;
+        world.request.kernel_values = true;
     }
     void run(Phase, World& world) override {
         auto& f = world.fluid;
@@ -22,7 +23,7 @@ public:
         dx_.assign(f.size(), 0.0);
         dy_.assign(f.size(), 0.0);
         const double inv_h = 1.0 / world.height_m;
-        for (std::size_t q = 0; q < p.i.size(); ++q) {
+        for (std::size_t q = 0; q < p.count; ++q) {
             const std::uint32_t a = p.i[q], b = p.j[q];
             const double s = 2.0 * p.w[q] * inv_h / (f.rho_pred[a] + f.rho_pred[b]);
             const double dvx = f.vx[b] - f.vx[a], dvy = f.vy[b] - f.vy[a];

@@ -1,6 +1,7 @@
 #include "engine/output/run_outputs.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace cellsim {
@@ -27,6 +28,12 @@ std::string num(double v) {
     o.precision(17);
     o << v;
     return o.str();
+}
+
+std::string hex(std::uint64_t v) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+    return buf;
 }
 
 std::string quote(const std::string& s) {
@@ -66,7 +73,8 @@ std::string stagesCsv(const std::vector<StageRecord>& records, double height_m) 
     return o.str();
 }
 
-std::string summaryJson(const Simulation& sim, const Protocol& protocol, const Measurements& m, const RunInfo& info) {
+std::string summaryJson(const Simulation& sim, const Protocol& protocol, const Measurements& m,
+                        const HealthRecord& health, const RunInfo& info) {
     const StepBudget b = sim.stepBudget();
     std::ostringstream o;
     o << "{\n";
@@ -125,6 +133,12 @@ std::string summaryJson(const Simulation& sim, const Protocol& protocol, const M
         o << (i ? "," : "") << "\n    " << quote(st[i].name) << ": {\"calls\": " << st[i].calls
           << ", \"seconds\": " << num(st[i].seconds) << "}";
     o << "\n  },\n";
+    o << "  \"state_hash\": " << quote(hex(sim.stateHash())) << ",\n";
+    o << "  \"health_checks\": " << health.checks << ",\n";
+    o << "  \"health_worst_margin\": {";
+    for (int i = 0; i < kMonitorCount; ++i)
+        o << (i ? ", " : "") << quote(monitorName(static_cast<Monitor>(i))) << ": " << num(health.worst[static_cast<std::size_t>(i)]);
+    o << "},\n";
     o << "  \"notes\": [";
     for (std::size_t i = 0; i < protocol.notes().size(); ++i) o << (i ? ", " : "") << quote(protocol.notes()[i]);
     o << "]\n}\n";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/diagnostics.hpp"
+#include "engine/health.hpp"
 #include "engine/output/atomic_file.hpp"
 #include "engine/protocol.hpp"
 #include "engine/simulation.hpp"
@@ -28,9 +29,9 @@ struct RunInfo {
     double wall_time_s = 0;
     bool steady = false;
     std::string stop_reason;   // "until", "protocol complete", "unstable: ..."
-    double hoop_strain_reference = 0;
 };
 
-std::string summaryJson(const Simulation& sim, const Protocol& protocol, const Measurements& m, const RunInfo& info);
+std::string summaryJson(const Simulation& sim, const Protocol& protocol, const Measurements& m,
+                        const HealthRecord& health, const RunInfo& info);
 
 }  // namespace cellsim

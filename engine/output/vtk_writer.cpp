@@ -31,12 +31,14 @@ std::string escapeXml(const std::string& text) {
 }
 
 // <DataArray ...> v0 v1 ... </DataArray>, `per_line` values to a line so the file stays readable.
+// Field data (not tied to points or cells) must state its tuple count: with_tuple_count.
 template <typename Value>
 void dataArray(std::ostream& out, const char* type, const std::string& name, int components,
-               const std::vector<Value>& values, std::size_t per_line = 6) {
+               const std::vector<Value>& values, std::size_t per_line = 6, bool with_tuple_count = false) {
     out << "        <DataArray type=\"" << type << "\"";
     if (!name.empty()) out << " Name=\"" << name << "\"";
     if (components > 1) out << " NumberOfComponents=\"" << components << "\"";
+    if (with_tuple_count) out << " NumberOfTuples=\"" << values.size() / components << "\"";
     out << " format=\"ascii\">\n";
     for (std::size_t i = 0; i < values.size(); ++i) {
         out << (i % per_line == 0 ? "          " : " ") << values[i];
@@ -50,8 +52,8 @@ void header(std::ostream& out, const Snapshot& s) {
            "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
            "  <PolyData>\n"
            "    <FieldData>\n";
-    dataArray(out, "Float64", "TimeValue", 1, std::vector<double>{s.time_s});
-    dataArray(out, "Int64", "step", 1, std::vector<long long>{static_cast<long long>(s.step)});
+    dataArray(out, "Float64", "TimeValue", 1, std::vector<double>{s.time_s}, 6, true);
+    dataArray(out, "Int64", "step", 1, std::vector<long long>{static_cast<long long>(s.step)}, 6, true);
     out << "    </FieldData>\n";
 }
 

@@ -1,0 +1,61 @@
+#include "engine/runner.hpp"
+
+#include <cmath>
+
+#include "engine/state_file.hpp"
+
+namespace cellsim {
+
+bool RunTarget::reached(const Simulation& sim, const Protocol& p) const {
+    if (protocol_end && p.done()) return true;
+    if (until_s >= 0 && sim.world().step >= static_cast<std::uint64_t>(std::llround(until_s / sim.world().dt_s)))
+        return true;
+    return false;
+}
+
+Runner::Runner(Scene scene, SimulationOptions options)
+    : sim_(std::move(scene), options), protocol_(sim_),
+      limits_(HealthLimits::fromTable(sim_.scene().table("health"),
+                                      std::sqrt(sim_.world().bulk_modulus_Pa / sim_.world().rest_density_kg_m3))) {
+    last_ = sim_.measure();
+    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_);
+}
+
+void Runner::load(const std::string& path) {
+    loadState(path, sim_, protocol_, record_);
+    last_ = sim_.measure();
+    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_);
+}
+
+void Runner::save(const std::string& path) { saveState(path, sim_, protocol_, record_); }
+
+bool Runner::advance(const RunTarget& target) {
+    if (!failure_.ok || target.reached(sim_, protocol_)) return false;
+    std::uint64_t left = ~0ull;
+    if (target.until_s >= 0)
+        left = static_cast<std::uint64_t>(std::llround(target.until_s / sim_.world().dt_s)) - sim_.world().step;
+    bool sampled = false;
+    if (!protocol_.done()) {
+        protocol_.advance(left);
+        sampled = protocol_.justSampled();
+    } else {
+        // After the last stage the scene goes on with its final settings, on the same sample grid.
+        const std::uint64_t n = protocol_.sampleSteps() - sim_.world().step % protocol_.sampleSteps();
+        sim_.run(std::min(n, left));
+    }
+    const Measurements m = sampled ? protocol_.last() : sim_.measure();
+    const HealthReport r = checkHealth(sim_.world(), m, limits_);
+    // The record counts the fixed sample grid only, so a run continued from a saved state reports the same.
+    const bool on_grid = sim_.world().step % protocol_.sampleSteps() == 0;
+    if (on_grid) record_.add(r);
+    if (!r.ok) {
+        failure_ = r;
+        return false;
+    }
+    last_ = m;
+    if (keep_last_good_ && on_grid)
+        last_good_ = captureState(sim_, protocol_, record_);
+    return !target.reached(sim_, protocol_);
+}
+
+}  // namespace cellsim

@@ -1,0 +1,21 @@
+#pragma once
+// State files (--save-state / --load-state): magic, format version, payload length, FNV-1a checksum, payload.
+// Written to a temporary file and renamed. Loading checks all four and that the state belongs to the scene.
+#include <string>
+
+#include "engine/health.hpp"
+#include "engine/protocol.hpp"
+#include "engine/simulation.hpp"
+
+namespace cellsim {
+
+constexpr std::uint32_t kStateFormatVersion = 1;
+
+// The serialized payload of a run: simulation, protocol and health record (what follows a state file's header).
+std::vector<std::uint8_t> captureState(Simulation& sim, Protocol& protocol, HealthRecord& health);
+void writeStateFile(const std::string& path, const std::vector<std::uint8_t>& payload);
+
+void saveState(const std::string& path, Simulation& sim, Protocol& protocol, HealthRecord& health);
+void loadState(const std::string& path, Simulation& sim, Protocol& protocol, HealthRecord& health);  // InputError
+
+}  // namespace cellsim
