@@ -1,0 +1,47 @@
+#include "render/side_by_side.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/colour_scale.hpp"
+#include "render/field.hpp"
+#include "render/image_compose.hpp"
+#include "render/view_transform.hpp"
+
+namespace cellsim::render {
+
+RenderOptions sharedPanelOptions(const Snapshot& a, const Snapshot& b, RenderOptions options) {
+    if (!(options.half_extent_m > 0.0)) {
+        auto fit = [&](const Snapshot& s) {
+            const WorldPoint centre = options.auto_centre ? wallCentroid(s)
+                                                          : WorldPoint{options.centre_x_m, options.centre_y_m};
+            return fitHalfExtent_m(s, centre);
+        };
+        options.half_extent_m = std::max(fit(a), fit(b));
+    }
+    if (options.range.automatic) {
+        std::vector<double> values = fieldValues(a, options.field);
+        const std::vector<double> more = fieldValues(b, options.field);
+        values.insert(values.end(), more.begin(), more.end());
+        const ColourScale scale = resolveColourScale(values, options);
+        options.range = {false, scale.min_si, scale.max_si};
+    }
+    return options;
+}
+
+int sideBySideGap_px(const RenderOptions& options) {
+    return std::max(2, static_cast<int>(std::lround(0.012 * options.width_px)));
+}
+
+RgbaImage renderSideBySide(HeadlessRenderer& renderer, const Snapshot& a, const Snapshot& b,
+                           const RenderOptions& options, const std::string& label_a, const std::string& label_b) {
+    RenderOptions shared = sharedPanelOptions(a, b, options);
+    shared.panel_label = label_a;
+    const RgbaImage left = renderer.render(a, shared);
+    shared.panel_label = label_b;
+    const RgbaImage right = renderer.render(b, shared);
+    // A mid-grey gap separates the panels without the weight of a black bar.
+    return composeSideBySide(left, right, sideBySideGap_px(options), Rgb8{150, 150, 150});
+}
+
+}  // namespace cellsim::render

@@ -1,0 +1,15 @@
+#version 330 core
+// Glyph quads; texture coordinates point into the glyph atlas (one coverage channel).
+layout(location = 0) in vec2 a_position_px;
+layout(location = 1) in vec2 a_uv;
+
+uniform vec2 u_viewport_px;
+
+out vec2 v_uv;
+
+void main() {
+    vec2 ndc = vec2(a_position_px.x / u_viewport_px.x * 2.0 - 1.0,
+                    1.0 - a_position_px.y / u_viewport_px.y * 2.0);
+    gl_Position = vec4(ndc, 0.0, 1.0);
+    v_uv = a_uv;
+}
