@@ -59,8 +59,7 @@ int runScene(const RunArgs& a) {
     // Rows fall on multiples of the interval since the scene began (also after --load-state).
     double next_row = interval > 0 ? (std::floor(sim.world().time_s / interval + 1e-9) + 1) * interval : 0;
     Progress progress("cellsim run " + sim.scene().name);
-    const std::uint64_t start_step = sim.world().step;
-    const std::uint64_t target_steps = a.until_s >= 0 ? static_cast<std::uint64_t>(std::llround(a.until_s / sim.world().dt_s)) : 0;
+    const double start_s = sim.world().time_s;
     while (runner.advance(target)) {
         const Measurements& m = runner.last();
         if (m.time_s >= next_row * (1 - 1e-9)) {
@@ -70,7 +69,7 @@ int runScene(const RunArgs& a) {
         const std::size_t nstages = sim.scene().stages.size();
         const double fraction =
             a.steady ? static_cast<double>(runner.protocol().stageIndex()) / static_cast<double>(nstages)
-                     : static_cast<double>(sim.world().step - start_step) / static_cast<double>(target_steps - start_step);
+                     : (sim.world().time_s - start_s) / (a.until_s - start_s);
         std::ostringstream d;
         d.precision(4);
         d << "t " << m.time_s * 1e6 << " us  turgor " << m.turgor_Pa / 1e3 << " kPa  stage "

@@ -9,5 +9,9 @@ namespace cellsim::app {
 std::function<int()> addRunCommand(CLI::App& app);
 std::function<int()> addScenesCommand(CLI::App& app);
 std::function<int()> addEffectsCommand(CLI::App& app);
+#ifdef CELLSIM_HAVE_RENDER
+std::function<int()> addRenderCommand(CLI::App& app);   // cmd_render.cpp
+std::function<int()> addFigure3Command(CLI::App& app);  // cmd_render.cpp
+#endif
 
 }  // namespace cellsim::app

@@ -1,6 +1,9 @@
 // cellsim: the coupled SPH-DEM apple parenchyma cell. This file only dispatches subcommands.
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "app/commands.hpp"
 
@@ -8,18 +11,29 @@ int main(int argc, char** argv) {
     CLI::App app{"cellsim: a plant cell (apple parenchyma) shrinking as it dries, particle by particle.\n"
                  "Coupled SPH (cell fluid) and DEM (cell wall) with osmotic water transport."};
     app.require_subcommand(0, 1);
-    const auto run = cellsim::app::addRunCommand(app);
-    const auto scenes = cellsim::app::addScenesCommand(app);
-    const auto effects = cellsim::app::addEffectsCommand(app);
+    namespace a = cellsim::app;
+    // Each entry registers one subcommand and returns what to run when it is chosen.
+    std::vector<std::function<int()>> actions = {
+        a::addRunCommand(app),
+        a::addScenesCommand(app),
+        a::addEffectsCommand(app),
+#ifdef CELLSIM_HAVE_RENDER
+        a::addRenderCommand(app),
+        a::addFigure3Command(app),
+#endif
+    };
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;  // bad command-line input is exit status 2, like bad scene input
     }
-    if (app.got_subcommand("run")) return run();
-    if (app.got_subcommand("scenes")) return scenes();
-    if (app.got_subcommand("effects")) return effects();
+    const auto chosen = app.get_subcommands();
+    if (!chosen.empty()) {
+        const auto all = app.get_subcommands([](CLI::App*) { return true; });
+        for (std::size_t i = 0; i < all.size() && i < actions.size(); ++i)
+            if (all[i] == chosen.front()) return actions[i]();
+    }
     std::cout << app.help();
     return 0;
 }

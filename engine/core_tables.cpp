@@ -31,7 +31,12 @@ const std::vector<ParamSpec>& geometrySpecs() {
 
 const std::vector<ParamSpec>& numericsSpecs() {
     static const std::vector<ParamSpec> s = {
-        realParam("dt_s", "s", 5e-9, 1e-14, 1e-5, "time step (seed: 5e-9 s; MODEL §5.3 budget)"),
+        realParam("dt_s", "s", 5e-9, 1e-14, 1e-5,
+                  "time step (seed: 5e-9 s; MODEL §5.3 budget); with dt_mode = follow_limit, the largest step"),
+        choiceParam("dt_mode", {"fixed", "follow_limit"}, 0,
+                    "fixed dt, or dt = min(dt_s, dt_safety * stability limit) re-evaluated every sample interval "
+                    "(the limit falls with h as a cell dries, MODEL §4.4.1 step 7)"),
+        realParam("dt_safety", "1", 0.75, 0.05, 1.0, "fraction of the stability limit used when dt follows it"),
         choiceParam("kernel", {"quartic", "cubic_spline", "wendland_c2"}, 0,
                     "SPH kernel, support 2h (seed: Liu quartic, MODEL §2.8)"),
         realParam("neighbour_skin_ratio", "1", 0.15, 0.0, 2.0,

@@ -8,9 +8,14 @@ namespace cellsim {
 
 bool RunTarget::reached(const Simulation& sim, const Protocol& p) const {
     if (protocol_end && p.done()) return true;
-    if (until_s >= 0 && sim.world().step >= static_cast<std::uint64_t>(std::llround(until_s / sim.world().dt_s)))
-        return true;
-    return false;
+    // Reached when one more step would overshoot the target by more than half a step.
+    return until_s >= 0 && sim.world().time_s >= until_s - 0.5 * sim.world().dt_s;
+}
+
+std::uint64_t RunTarget::stepsLeft(const Simulation& sim) const {
+    if (until_s < 0) return ~0ull;
+    const double left = (until_s - sim.world().time_s) / sim.world().dt_s;
+    return left < 1 ? 1 : static_cast<std::uint64_t>(std::llround(left));
 }
 
 Runner::Runner(Scene scene, SimulationOptions options)
@@ -27,13 +32,27 @@ void Runner::load(const std::string& path) {
     if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_);
 }
 
+Snapshot Runner::snapshot() const {
+    Snapshot s = sim_.snapshot();
+    const FreshReference& fresh = protocol_.fresh();
+    if (fresh.valid) {
+        s.moisture_ratio = s.fluid_mass_total_kg / fresh.mass_kg;
+        s.area_ratio = s.area_m2 / fresh.area_m2;
+    }
+    s.healthy = failure_.ok;
+    if (!failure_.ok) {
+        s.health_message = failure_.message;
+        s.flagged_fluid = failure_.fluid;
+        s.flagged_wall = failure_.wall;
+    }
+    return s;
+}
+
 void Runner::save(const std::string& path) { saveState(path, sim_, protocol_, record_); }
 
 bool Runner::advance(const RunTarget& target) {
     if (!failure_.ok || target.reached(sim_, protocol_)) return false;
-    std::uint64_t left = ~0ull;
-    if (target.until_s >= 0)
-        left = static_cast<std::uint64_t>(std::llround(target.until_s / sim_.world().dt_s)) - sim_.world().step;
+    const std::uint64_t left = target.stepsLeft(sim_);
     bool sampled = false;
     if (!protocol_.done()) {
         protocol_.advance(left);

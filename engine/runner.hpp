@@ -15,6 +15,7 @@ struct RunTarget {
     double until_s = -1;          // stop at this simulated time since the scene began, or
     bool protocol_end = false;    // run until every stage has ended
     bool reached(const Simulation& sim, const Protocol& p) const;
+    std::uint64_t stepsLeft(const Simulation& sim) const;  // at the current dt
 };
 
 class Runner {
@@ -29,6 +30,9 @@ public:
     Protocol& protocol() { return protocol_; }
     const Protocol& protocol() const { return protocol_; }
     const Measurements& last() const { return last_; }           // the newest healthy measurement
+    // The simulation's snapshot with X/X0 and A/A0 (when the fresh reference is known) and, after a failed
+    // health check, the offending particles flagged.
+    Snapshot snapshot() const;
     bool healthy() const { return failure_.ok; }
     const HealthReport& failure() const { return failure_; }
     const HealthRecord& health() const { return record_; }

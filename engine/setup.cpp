@@ -36,6 +36,7 @@ World buildWorld(const Scene& scene) {
     w.rest_density_kg_m3 = g.real("rest_density_kg_m3");
     w.wall_thickness_m = g.real("wall_thickness_m");
     w.dt_s = num.real("dt_s");
+    w.dt_prev_s = w.dt_s;
     w.kernel = kernelFromName(num.choice("kernel"));
 
     const double radius = g.real("cell_radius_m");

@@ -40,6 +40,12 @@ Simulation::Simulation(Scene scene, SimulationOptions options)
             if (info.phases & phaseBit(static_cast<Phase>(p))) phase_lists_[static_cast<std::size_t>(p)].push_back(idx);
     }
     configureAll();
+    const ParamSet& num = scene_.table("numerics");
+    follow_limit_ = num.choice("dt_mode") == "follow_limit";
+    dt_max_s_ = num.real("dt_s");
+    dt_safety_ = num.real("dt_safety");
+    follow_interval_ = static_cast<std::uint64_t>(num.integer("sample_interval_steps"));
+    if (follow_limit_) world_.dt_s = world_.dt_prev_s = followedStep();
     const StepBudget b = stepBudget();
     if (world_.dt_s > b.limit_s && !options_.allow_unstable_dt) {
         std::ostringstream o;
@@ -56,6 +62,8 @@ void Simulation::configureAll() {
     for (auto& e : effects_) e->configure(world_);
     neighbours_.forceRebuild();
 }
+
+double Simulation::followedStep() const { return std::min(dt_max_s_, dt_safety_ * stepBudget().limit_s); }
 
 StepBudget Simulation::stepBudget() const {
     StepBudget b;
@@ -115,7 +123,9 @@ void Simulation::step() {
     runPhase(Phase::Transport);
     world_.first_step = false;
     world_.step++;
-    world_.time_s = static_cast<double>(world_.step) * world_.dt_s;
+    world_.time_s += world_.dt_s;
+    world_.dt_prev_s = world_.dt_s;
+    if (follow_limit_ && world_.step % follow_interval_ == 0) world_.dt_s = followedStep();
 }
 
 void Simulation::serialize(StateArchive& ar) {
@@ -185,6 +195,7 @@ std::string Simulation::setParameter(const std::string& table, const std::string
     const double old = ps.number(i);
     ps.setNumber(i, value);
     e->configure(world_);
+    if (follow_limit_) world_.dt_s = followedStep();
     if (!options_.allow_unstable_dt && world_.dt_s > stepBudget().limit_s) {
         // The step cannot integrate this value: bisect between the old (stable) and the new value for the
         // largest stable one (the limits are monotone in a stiffness), then report it (DESIGN lesson 6).
@@ -225,6 +236,11 @@ Snapshot Simulation::snapshot() const {
     s.fluid_density_kg_m3 = f.rho;
     s.fluid_mass_kg = f.mass;
     s.smoothing_length_m = world_.smoothing_length_m;
+    if (f.size() > 0) {
+        double volume_m3 = 0;
+        for (std::size_t a = 0; a < f.size(); ++a) volume_m3 += f.mass[a] / f.rho[a];
+        s.particle_spacing_m = std::sqrt(volume_m3 / static_cast<double>(f.size()) / world_.height_m);
+    }
     const Measurements m = measure();
     s.turgor_Pa = m.turgor_Pa;
     s.osmotic_potential_Pa = world_.osmotic_potential_Pa;

@@ -67,6 +67,7 @@ public:
 
 private:
     Effect* effect(const std::string& name) const;
+    double followedStep() const;  // min(dt_max, safety * limit) when numerics.dt_mode = "follow_limit"
     void configureAll();
 
     Scene scene_;
@@ -78,6 +79,9 @@ private:
     std::vector<EffectStat> effect_stats_;
     std::array<double, kPhaseCount> phase_seconds_{};
     NeighbourSearch neighbours_;
+    bool follow_limit_ = false;
+    double dt_max_s_ = 0, dt_safety_ = 0.75;
+    std::uint64_t follow_interval_ = 100;
 };
 
 }  // namespace cellsim

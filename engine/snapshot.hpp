@@ -23,7 +23,8 @@ struct Snapshot {
     std::vector<double> fluid_pressure_Pa;     // P = K(rho/rho0 - 1) [Pa]
     std::vector<double> fluid_density_kg_m3;   // [kg m^-3]
     std::vector<double> fluid_mass_kg;         // full 3-D particle mass [kg]
-    double smoothing_length_m = 0.0;           // h [m]; the renderer may size discs by the spacing h/1.2
+    double smoothing_length_m = 0.0;           // h [m]
+    double particle_spacing_m = 0.0;           // sqrt(mean m/(rho H)): the spacing the particle volumes fill [m]
 
     // Particles a health check flagged (indices into the fluid arrays / wall arrays); drawn highlighted.
     std::vector<std::uint32_t> flagged_fluid, flagged_wall;

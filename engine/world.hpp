@@ -83,7 +83,8 @@ struct World {
     double wall_thickness_m = 6e-6;        // t_w
     double smoothing_length_m = 0;         // h
     double fluid_spacing_m = 0;            // initial lattice spacing Delta
-    double dt_s = 5e-9;                    // time step
+    double dt_s = 5e-9;                    // time step of the coming step [s]
+    double dt_prev_s = 5e-9;               // time step of the previous step [s] (differs when dt follows h)
     KernelType kernel = KernelType::Quartic;
     double bulk_modulus_Pa = 20e6;         // K of the equation of state (set by the pressure effect)
 

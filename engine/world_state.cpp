@@ -9,6 +9,7 @@ void serialize(StateArchive& ar, World& w) {
     ar.io(w.smoothing_length_m);
     ar.io(w.fluid_spacing_m);
     ar.io(w.dt_s);
+    ar.io(w.dt_prev_s);
     int kernel = static_cast<int>(w.kernel);
     ar.io(kernel);
     w.kernel = static_cast<KernelType>(kernel);

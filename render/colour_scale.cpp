@@ -11,14 +11,19 @@ ColourScale resolveColourScale(const std::vector<double>& values_si, const Rende
     scale.map = options.colour_map;
     double lo = options.range.min, hi = options.range.max;
     if (options.range.automatic) {
-        lo = 0.0;
-        hi = 0.0;
-        bool any = false;
-        for (double v : values_si) {
-            if (!std::isfinite(v)) continue;  // a blown-up particle must not wash out the others
-            lo = any ? std::min(lo, v) : v;
-            hi = any ? std::max(hi, v) : v;
-            any = true;
+        // The 2nd to 98th percentile of the finite values: the thin layer next to the wall carries the contact
+        // load and sits far above the interior (MODEL §0.4 P1), and a min-max range would wash the interior
+        // out to one colour. The few particles outside the range take the end colours.
+        std::vector<double> finite;
+        finite.reserve(values_si.size());
+        for (double v : values_si)
+            if (std::isfinite(v)) finite.push_back(v);  // a blown-up particle must not wash out the others
+        std::sort(finite.begin(), finite.end());
+        lo = hi = 0.0;
+        if (!finite.empty()) {
+            const double last = static_cast<double>(finite.size() - 1);
+            lo = finite[static_cast<std::size_t>(std::floor(0.02 * last))];
+            hi = finite[static_cast<std::size_t>(std::ceil(0.98 * last))];
         }
         if (options.colour_map == ColourMapKind::BlueWhiteRed) {
             const double reach = std::max(std::abs(lo), std::abs(hi));

@@ -9,6 +9,7 @@
 namespace cellsim::render {
 
 double particleSpacing_m(const Snapshot& s) {
+    if (s.particle_spacing_m > 0.0) return s.particle_spacing_m;
     if (s.smoothing_length_m > 0.0) return s.smoothing_length_m / 1.2;
 
     const std::size_t n = std::min(s.fluid_x_m.size(), s.fluid_y_m.size());

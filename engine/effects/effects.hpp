@@ -16,5 +16,6 @@ EffectInfo settlingDampingInfo();     // settling_damping.cpp     MODEL §0.4 P9
 EffectInfo leapfrogInfo();            // leapfrog.cpp             MODEL §5.1
 EffectInfo xsphInfo();                // xsph.cpp                 MODEL §2.10, §0.4 P7
 EffectInfo osmoticTransportInfo();    // osmotic_transport.cpp    MODEL §3, §0.4 P1
+EffectInfo smoothingRescaleInfo();    // smoothing_rescale.cpp    MODEL §4.4.1 step 5, §4.4.2
 
 }  // namespace cellsim::effects

@@ -2,6 +2,8 @@
 //   predict (n >= 1):  v* = v^(n-1/2) + dt/2 a^(n-1),  rho* = rho^(n-1/2) + dt/2 drho^(n-1)   (n = 0: v* = v0)
 //   integrate:         v^(n+1/2) = v^(n-1/2) + dt a^n   (n = 0: v^(1/2) = v^0 + dt/2 a^0), same for rho,
 //                      x^(n+1) = x^n + dt v^(n+1/2)
+// When dt changes between steps (dt following h), the predictor uses the previous step's half and the kick
+// the mean of the two half steps, (dt_prev + dt)/2, which keeps the scheme second order.
 #include "engine/effects/effects.hpp"
 
 namespace cellsim::effects {
@@ -18,7 +20,7 @@ public:
 
 private:
     static void predict(World& world) {
-        const double half = world.first_step ? 0.0 : 0.5 * world.dt_s;
+        const double half = world.first_step ? 0.0 : 0.5 * world.dt_prev_s;
         auto& f = world.fluid;
         for (std::size_t a = 0; a < f.size(); ++a) {
             f.vx_pred[a] = f.vx[a] + half * f.ax_prev[a];
@@ -33,7 +35,7 @@ private:
     }
     static void integrate(World& world) {
         const double dt = world.dt_s;
-        const double kick = world.first_step ? 0.5 * dt : dt;
+        const double kick = world.first_step ? 0.5 * dt : 0.5 * (world.dt_prev_s + dt);
         auto& f = world.fluid;
         for (std::size_t a = 0; a < f.size(); ++a) {
             const double ax = f.fx[a] / f.mass[a], ay = f.fy[a] / f.mass[a];

@@ -1,0 +1,201 @@
+// cellsim render: a scene run headless with PNG frames scheduled by simulated time and a manifest;
+// cellsim figure3: the paper's figure 3, a fresh and a strongly dried cell side by side at the same scale.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.hpp"
+#include "app/frame_export.hpp"
+#include "app/progress.hpp"
+#include "app/scene_paths.hpp"
+#include "engine/input_error.hpp"
+#include "engine/output/atomic_file.hpp"
+#include "engine/output/vtk_writer.hpp"
+#include "engine/runner.hpp"
+#include "render/headless_renderer.hpp"
+#include "render/png_writer.hpp"
+#include "render/side_by_side.hpp"
+
+namespace cellsim::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderArgs {
+    std::string scene, out, size = "1024x1024", field = "pressure";
+    double until_s = -1, every_s = 1e-6, vtk_every_s = 0;
+    bool steady = false;
+    std::vector<std::string> params;
+};
+
+int renderScene(const RenderArgs& a) {
+    Scene scene = loadScene(resolveScene(a.scene));
+    for (const auto& p : a.params) applyOverride(scene, p);
+    render::RenderOptions options;
+    parseSize(a.size, options.width_px, options.height_px);
+    options.field = fieldFromName(a.field);
+    Runner runner(std::move(scene));
+    std::error_code ec;
+    fs::create_directories(a.out, ec);
+    if (ec || !fs::is_directory(a.out)) throw InputError("--out " + a.out + ": cannot create directory");
+    const fs::path out(a.out);
+
+    FrameExporter exporter(options);
+    std::unique_ptr<VtkSeries> vtk;
+    if (a.vtk_every_s > 0) vtk = std::make_unique<VtkSeries>(a.out, "cellsim");
+    std::ostringstream manifest;
+    manifest.precision(17);
+    manifest << "file,t_s,turgor_Pa,X_over_X0\n";
+    int frame = 0;
+    double next_vtk = 0;
+    auto emit = [&]() {
+        const Snapshot s = runner.snapshot();
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%06d.png", frame++);
+        manifest << name << ',' << s.time_s << ',' << s.turgor_Pa << ',' << s.moisture_ratio << '\n';
+        exporter.enqueue(s, out / name);
+        if (vtk && s.time_s >= next_vtk * (1 - 1e-9)) {
+            vtk->write(s);
+            next_vtk += a.vtk_every_s;
+        }
+    };
+    const auto start = std::chrono::steady_clock::now();
+    Progress progress("cellsim render " + runner.sim().scene().name);
+    emit();
+    double next_frame = a.every_s;
+    while (true) {
+        // Run to the next frame time (or the end), measuring and checking health on the way.
+        const RunTarget to_frame{a.until_s >= 0 ? std::min(next_frame, a.until_s) : next_frame, a.steady};
+        while (runner.advance(to_frame)) {
+        }
+        if (!runner.healthy()) break;
+        const RunTarget end{a.until_s, a.steady};
+        if (to_frame.reached(runner.sim(), runner.protocol()) && runner.sim().world().time_s >= next_frame - 0.5 * runner.sim().world().dt_s) {
+            emit();
+            next_frame += a.every_s;
+        }
+        if (end.reached(runner.sim(), runner.protocol())) break;
+        std::ostringstream d;
+        d.precision(4);
+        d << "t " << runner.sim().world().time_s * 1e6 << " us  " << frame << " frames";
+        progress.update(a.until_s > 0 ? runner.sim().world().time_s / a.until_s : -1, d.str());
+    }
+    progress.finish();
+    exporter.flush();
+    writeFileAtomic((out / "manifest.csv").string(), manifest.str());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "%d frames (%dx%d, %s) in %.2f s wall: %.1f frames/s\n", frame, options.width_px,
+                 options.height_px, a.field.c_str(), wall, frame / wall);
+    std::printf("wrote %d frames %s/frame_*.png\nwrote %s\n", frame, a.out.c_str(), (out / "manifest.csv").c_str());
+    if (vtk) std::printf("wrote %s\n", vtk->collection().path().c_str());
+    if (!runner.healthy()) {
+        std::fprintf(stderr, "cellsim render: stopped, %s\n", runner.failure().message.c_str());
+        return 3;
+    }
+    return 0;
+}
+
+// Runs a scene's whole protocol; returns its final snapshot (throws with the diagnosis if it goes unstable).
+Snapshot steadySnapshot(const std::string& scene_name) {
+    Runner runner(loadScene(resolveScene(scene_name)));
+    while (runner.advance(RunTarget{-1, true})) {
+    }
+    if (!runner.healthy()) throw std::runtime_error(scene_name + ": " + runner.failure().message);
+    return runner.snapshot();
+}
+
+struct FigureArgs {
+    std::string out, size = "1024x1024", field = "pressure", fresh = "fresh_cell", dried = "drying_cell";
+};
+
+int figure3(const FigureArgs& a) {
+    render::RenderOptions options;
+    parseSize(a.size, options.width_px, options.height_px);
+    options.field = fieldFromName(a.field);
+    loadScene(resolveScene(a.fresh));  // validate both before the long runs
+    loadScene(resolveScene(a.dried));
+    std::error_code ec;
+    fs::create_directories(a.out, ec);
+    if (ec || !fs::is_directory(a.out)) throw InputError("--out " + a.out + ": cannot create directory");
+    const auto start = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "figure3: running %s and %s to steady state (two threads)...\n", a.fresh.c_str(), a.dried.c_str());
+    Snapshot fresh, dried;
+    std::string error;
+    std::thread t([&] {
+        try {
+            dried = steadySnapshot(a.dried);
+        } catch (const std::exception& e) {
+            error = e.what();
+        }
+    });
+    fresh = steadySnapshot(a.fresh);
+    t.join();
+    if (!error.empty()) throw std::runtime_error(error);
+    render::HeadlessRenderer renderer;
+    const render::RenderOptions shared = render::sharedPanelOptions(fresh, dried, options);
+    const fs::path out(a.out);
+    render::writePngAtomic(out / "fresh.png", options.width_px, options.height_px, renderer.renderRGBA(fresh, shared));
+    render::writePngAtomic(out / "dried.png", options.width_px, options.height_px, renderer.renderRGBA(dried, shared));
+    const render::RgbaImage both = render::renderSideBySide(renderer, fresh, dried, options, "(a) fresh", "(b) dried");
+    render::writePngAtomic(out / "figure3.png", both.width_px, both.height_px, both.rgba);
+    std::fprintf(stderr, "figure3: fresh X/X0 %.3f, dried X/X0 %.3f, A/A0 %.3f; %.1f s wall\n", fresh.moisture_ratio,
+                 dried.moisture_ratio, dried.area_ratio,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    for (const char* f : {"fresh.png", "dried.png", "figure3.png"}) std::printf("wrote %s\n", (out / f).c_str());
+    return 0;
+}
+
+template <class F>
+int guarded(const char* command, F&& f) {
+    try {
+        return f();
+    } catch (const InputError& e) {
+        std::cerr << "cellsim " << command << ": error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "cellsim " << command << ": failed: " << e.what() << "\n";
+        return 3;
+    }
+}
+
+}  // namespace
+
+std::function<int()> addRenderCommand(CLI::App& app) {
+    auto a = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand("render", "run a scene headless and write PNG frames scheduled by simulated time");
+    cmd->add_option("--scene", a->scene, "scene file or name")->required();
+    auto* until = cmd->add_option("--until", a->until_s, "stop at this simulated time [s]")->check(CLI::PositiveNumber);
+    auto* steady = cmd->add_flag("--steady", a->steady, "run the whole protocol");
+    until->excludes(steady);
+    cmd->add_option("--every", a->every_s, "simulated time between frames [s]")->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--size", a->size, "frame size WIDTHxHEIGHT [px]")->capture_default_str();
+    cmd->add_option("--field", a->field, "particle colour: pressure, density, speed, mass")->capture_default_str();
+    cmd->add_option("--param", a->params, "override a parameter: table.key=value (repeatable)");
+    cmd->add_option("--vtk-every", a->vtk_every_s, "also write VTK files (ParaView) this often [s]")->check(CLI::PositiveNumber);
+    cmd->add_option("--out", a->out, "output directory (frame_000000.png ..., manifest.csv)")->required();
+    return [a]() -> int {
+        if (a->until_s < 0 && !a->steady) {
+            std::cerr << "cellsim render: give --until SECONDS or --steady\n";
+            return 2;
+        }
+        return guarded("render", [&] { return renderScene(*a); });
+    };
+}
+
+std::function<int()> addFigure3Command(CLI::App& app) {
+    auto a = std::make_shared<FigureArgs>();
+    CLI::App* cmd = app.add_subcommand("figure3", "the paper's figure 3: a fresh and a dried cell (X/X0 ~ 0.3), same scale");
+    cmd->add_option("--out", a->out, "output directory (fresh.png, dried.png, figure3.png)")->required();
+    cmd->add_option("--size", a->size, "panel size WIDTHxHEIGHT [px]")->capture_default_str();
+    cmd->add_option("--field", a->field, "particle colour: pressure, density, speed, mass")->capture_default_str();
+    cmd->add_option("--fresh", a->fresh, "scene of the fresh cell")->capture_default_str();
+    cmd->add_option("--dried", a->dried, "scene whose final state is the dried cell")->capture_default_str();
+    return [a]() -> int { return guarded("figure3", [&] { return figure3(*a); }); };
+}
+
+}  // namespace cellsim::app
