@@ -276,7 +276,7 @@ TEST_CASE("settling_damping: force -c_d m v on fluid and wall") {
 
 TEST_CASE("leapfrog integrates constant acceleration exactly: x_n = a (n dt)^2 / 2") {
     World w;
-    w.dt_s = 1e-3;
+    w.dt_s = w.dt_prev_s = 1e-3;
     resizeFluid(w, 1, 2.0, 1000);
     auto e = makeEffect("leapfrog");
     e->configure(w);
