@@ -12,6 +12,7 @@
 #include "app/scene_paths.hpp"
 #include "engine/input_error.hpp"
 #include "engine/output/run_outputs.hpp"
+#include "engine/output/vtk_writer.hpp"
 #include "engine/protocol.hpp"
 #include "engine/runner.hpp"
 #include "engine/state_file.hpp"
@@ -24,7 +25,7 @@ namespace {
 
 struct RunArgs {
     std::string scene, out, save_state, load_state;
-    double until_s = -1;
+    double until_s = -1, vtk_every_s = 0;
     bool steady = false;
     bool allow_unstable_dt = false;
     std::vector<std::string> params;
@@ -54,6 +55,13 @@ int runScene(const RunArgs& a) {
                  budget.limit_s, budget.binding.c_str());
 
     TimeseriesWriter timeseries((out / "timeseries.csv").string());
+    std::unique_ptr<VtkSeries> vtk;  // ParaView output, scheduled by simulated time like the rows
+    double next_vtk = 0;
+    if (a.vtk_every_s > 0) {
+        vtk = std::make_unique<VtkSeries>(a.out, "cellsim");
+        vtk->write(runner.snapshot());
+        next_vtk = (std::floor(sim.world().time_s / a.vtk_every_s + 1e-9) + 1) * a.vtk_every_s;
+    }
     const double interval = sim.scene().table("output").real("timeseries_interval_s");
     timeseries.write(runner.last());
     // Rows fall on multiples of the interval since the scene began (also after --load-state).
@@ -65,6 +73,10 @@ int runScene(const RunArgs& a) {
         if (m.time_s >= next_row * (1 - 1e-9)) {
             timeseries.write(m);
             next_row += interval;
+        }
+        if (vtk && m.time_s >= next_vtk * (1 - 1e-9)) {
+            vtk->write(runner.snapshot());
+            next_vtk += a.vtk_every_s;
         }
         const std::size_t nstages = sim.scene().stages.size();
         const double fraction =
@@ -79,12 +91,14 @@ int runScene(const RunArgs& a) {
     progress.finish();
     const Measurements& m = runner.last();
     timeseries.write(m);
+    if (vtk && runner.healthy() && m.time_s >= next_vtk * (1 - 1e-9)) vtk->write(runner.snapshot());
     timeseries.commit();
 
     RunInfo info;
     info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     int status = 0;
     std::vector<std::string> written = {(out / "timeseries.csv").string()};
+    if (vtk) written.push_back(vtk->collection().path() + " (and the .vtp files it lists)");
     if (!runner.healthy()) {
         // Stop with a diagnosis and keep the last good state; nothing non-finite is written out.
         info.stop_reason = "unstable: " + runner.failure().message;
@@ -127,6 +141,8 @@ std::function<int()> addRunCommand(CLI::App& app) {
     until->excludes(steady);
     cmd->add_option("--param", args->params, "override a parameter: table.key=value (repeatable)");
     cmd->add_option("--out", args->out, "output directory (created)")->required();
+    cmd->add_option("--vtk-every", args->vtk_every_s, "also write VTK files for ParaView this often [s]")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--save-state", args->save_state, "write the final state here (binary, versioned, checksummed)");
     cmd->add_option("--load-state", args->load_state,
                     "continue from a state saved by --save-state; --until stays the time since the scene began");

@@ -12,9 +12,14 @@ target_compile_definitions(engine_tests PRIVATE
 add_dependencies(engine_tests cellsim)
 doctest_discover_tests(engine_tests)
 
-if(CELLSIM_WITH_GL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+add_subdirectory(output)
+if(CELLSIM_WITH_GL)
   add_subdirectory(render)
+  # The picture commands end to end (needs the renderer in the binary).
+  add_executable(cli_render_tests test_main.cpp test_cli_render.cpp)
+  target_link_libraries(cli_render_tests PRIVATE doctest::doctest)
+  target_compile_definitions(cli_render_tests PRIVATE CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
+  add_dependencies(cli_render_tests cellsim)
+  doctest_discover_tests(cli_render_tests)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/CMakeLists.txt)
-  add_subdirectory(output)
-endif()
+add_subdirectory(gui)
