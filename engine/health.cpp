@@ -27,8 +27,10 @@ const std::vector<ParamSpec>& healthSpecs() {
     static const std::vector<ParamSpec> s = {
         realParam("max_mach", "1", 1.0, 0.01, 10.0,
                   "fail when the fastest particle exceeds this fraction of the sound speed c0 = sqrt(K/rho0)"),
-        realParam("density_ratio_min", "1", 0.8, 0.0, 1.0, "fail when any rho/rho0 falls below this"),
-        realParam("density_ratio_max", "1", 1.25, 1.0, 10.0, "fail when any rho/rho0 rises above this"),
+        realParam("density_ratio_min", "1", 0.7, 0.0, 1.0,
+                  "fail when any rho/rho0 falls below this (0.7: P = -6 MPa, far beyond any physical tension here)"),
+        realParam("density_ratio_max", "1", 1.5, 1.0, 10.0,
+                  "fail when any rho/rho0 rises above this (1.5: P = 10 MPa, 7x the highest turgor of the hard cases)"),
         realParam("max_bond_stretch", "1", 1.5, 1.0, 100.0, "fail when any wall element exceeds l/l0 = this"),
         realParam("max_water_balance", "1", 1e-9, 0.0, 1.0,
                   "fail when |M - M(0) - integral of the flux| / M exceeds this"),

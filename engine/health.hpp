@@ -21,7 +21,7 @@ const char* monitorName(Monitor m);
 
 struct HealthLimits {
     double max_mach = 1.0;          // v_max / c0
-    double density_ratio_min = 0.8, density_ratio_max = 1.25;  // rho / rho0
+    double density_ratio_min = 0.7, density_ratio_max = 1.5;  // rho / rho0
     double max_bond_stretch = 1.5;  // l / l0
     double max_water_balance = 1e-9;
     double sound_speed_m_s = 141.4;

@@ -57,7 +57,30 @@ bool NeighbourSearch::movedTooFar(const World& world) const {
     return false;
 }
 
+namespace {
+
+// Positions must be finite and within a generous box around the wall (1000 wall radii), or the grid below
+// would need absurd memory: such a state is reported as a fault with the offending particles.
+void checkIndexable(const World& world) {
+    double reach = 0;
+    for (std::size_t k = 0; k < world.wall.size(); ++k) reach = std::max(reach, std::hypot(world.wall.x[k], world.wall.y[k]));
+    const double limit = 1000.0 * std::max(reach, 1e-6);
+    std::vector<std::uint32_t> bad_f, bad_w;
+    const auto& f = world.fluid;
+    for (std::uint32_t a = 0; a < f.size(); ++a)
+        if (!(std::abs(f.x[a]) < limit && std::abs(f.y[a]) < limit)) bad_f.push_back(a);
+    for (std::uint32_t k = 0; k < world.wall.size(); ++k)
+        if (!(std::isfinite(world.wall.x[k]) && std::isfinite(world.wall.y[k]))) bad_w.push_back(k);
+    if (!bad_f.empty() || !bad_w.empty())
+        throw NumericalFault(std::to_string(bad_f.size()) + " fluid particles and " + std::to_string(bad_w.size()) +
+                                 " wall beads left the domain or became non-finite",
+                             bad_f, bad_w);
+}
+
+}  // namespace
+
 void NeighbourSearch::rebuild(World& world) {
+    checkIndexable(world);
     ++rebuilds_;
     valid_ = true;
     built_h_m_ = world.smoothing_length_m;

@@ -3,12 +3,21 @@
 // The lists hold every pair within cutoff + skin; they are rebuilt when any particle has moved more than
 // skin/2 since the last build, so no pair inside the cutoff can be missing in between.
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "engine/state_archive.hpp"
 #include "engine/world.hpp"
 
 namespace cellsim {
+
+// A state the search cannot index: a non-finite position, or a particle flung far outside the cell.
+struct NumericalFault : std::runtime_error {
+    NumericalFault(const std::string& what, std::vector<std::uint32_t> fluid, std::vector<std::uint32_t> wall)
+        : std::runtime_error(what), fluid_particles(std::move(fluid)), wall_beads(std::move(wall)) {}
+    std::vector<std::uint32_t> fluid_particles, wall_beads;
+};
 
 class NeighbourSearch {
 public:

@@ -1,6 +1,9 @@
 #include "engine/runner.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "engine/input_error.hpp"
 
 #include "engine/state_file.hpp"
 
@@ -19,7 +22,7 @@ std::uint64_t RunTarget::stepsLeft(const Simulation& sim) const {
 }
 
 Runner::Runner(Scene scene, SimulationOptions options)
-    : sim_(std::move(scene), options), protocol_(sim_),
+    : sim_(std::move(scene), options), protocol_(sim_), allow_unstable_dt_(options.allow_unstable_dt),
       limits_(HealthLimits::fromTable(sim_.scene().table("health"),
                                       std::sqrt(sim_.world().bulk_modulus_Pa / sim_.world().rest_density_kg_m3))) {
     last_ = sim_.measure();
@@ -28,6 +31,10 @@ Runner::Runner(Scene scene, SimulationOptions options)
 
 void Runner::load(const std::string& path) {
     loadState(path, sim_, protocol_, record_);
+    const StepBudget b = sim_.stepBudget();
+    if (b.dt_s > b.limit_s && !allow_unstable_dt_)
+        throw InputError(path + ": the saved time step " + std::to_string(b.dt_s) + " s exceeds the stability limit " +
+                         std::to_string(b.limit_s) + " s (" + b.binding + ")");
     last_ = sim_.measure();
     if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_);
 }
@@ -54,13 +61,25 @@ bool Runner::advance(const RunTarget& target) {
     if (!failure_.ok || target.reached(sim_, protocol_)) return false;
     const std::uint64_t left = target.stepsLeft(sim_);
     bool sampled = false;
-    if (!protocol_.done()) {
-        protocol_.advance(left);
-        sampled = protocol_.justSampled();
-    } else {
-        // After the last stage the scene goes on with its final settings, on the same sample grid.
-        const std::uint64_t n = protocol_.sampleSteps() - sim_.world().step % protocol_.sampleSteps();
-        sim_.run(std::min(n, left));
+    try {
+        if (!protocol_.done()) {
+            protocol_.advance(left);
+            sampled = protocol_.justSampled();
+        } else {
+            // After the last stage the scene goes on with its final settings, on the same sample grid.
+            const std::uint64_t n = protocol_.sampleSteps() - sim_.world().step % protocol_.sampleSteps();
+            sim_.run(std::min(n, left));
+        }
+    } catch (const NumericalFault& fault) {
+        // The state blew up between two checks: report it like a failed check; the last good state is kept.
+        failure_ = HealthReport{};
+        failure_.ok = false;
+        failure_.failed = Monitor::Finite;
+        failure_.fluid = fault.fluid_particles;
+        failure_.wall = fault.wall_beads;
+        failure_.message = "health check 'finite' failed near step " + std::to_string(sim_.world().step) + ": " +
+                           fault.what();
+        return false;
     }
     const Measurements m = sampled ? protocol_.last() : sim_.measure();
     const HealthReport r = checkHealth(sim_.world(), m, limits_);

@@ -45,6 +45,7 @@ public:
 private:
     Simulation sim_;
     Protocol protocol_;
+    bool allow_unstable_dt_;
     HealthLimits limits_;
     HealthRecord record_;
     HealthReport failure_;

@@ -12,6 +12,15 @@ target_compile_definitions(engine_tests PRIVATE
 add_dependencies(engine_tests cellsim)
 doctest_discover_tests(engine_tests)
 
+# Hard cases (ctest -L hard): stability of extreme scenes.
+add_executable(hard_tests test_main.cpp test_hard_cases.cpp)
+target_link_libraries(hard_tests PRIVATE cellsim_engine doctest::doctest)
+target_compile_definitions(hard_tests PRIVATE
+  CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+  CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
+add_dependencies(hard_tests cellsim)
+doctest_discover_tests(hard_tests PROPERTIES LABELS hard)
+
 add_subdirectory(output)
 if(CELLSIM_WITH_GL)
   add_subdirectory(render)

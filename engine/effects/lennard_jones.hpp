@@ -19,4 +19,30 @@ inline double ljShapeSlope(double s, int p1, int p2) {
     return std::abs(-p1 * std::pow(s, -p1 - 1) + p2 * std::pow(s, -p2 - 1));
 }
 
+// The contact law with its stiffness bounded: for r < s_lin r0 the force continues linearly with the slope it
+// has at s_lin r0 instead of growing like r^-p1. Deeper penetration is a numerical state, not physics, and the
+// stability limits are evaluated at s = 0.8 (DESIGN lesson 6: bound stiffness by the step), so s_lin = 0.8 keeps
+// them valid for any overlap: a particle seeded on top of a bead is pushed out at a bounded speed instead of
+// being shot away. Returns phi(s) - shift, the force over f0.
+class BoundedLennardJones {
+public:
+    BoundedLennardJones(double r0_m, int p1, int p2, double shift, double s_lin)
+        : r0_m_(r0_m), p1_(p1), p2_(p2), shift_(shift), s_lin_(s_lin) {
+        if (s_lin_ > 0) {
+            phi_lin_ = ljShape(1.0 / s_lin_, p1_, p2_) - shift_;
+            slope_lin_ = ljShapeSlope(s_lin_, p1_, p2_);
+        }
+    }
+    double forceOverF0(double r_m) const {
+        const double s = r_m / r0_m_;
+        if (s < s_lin_) return phi_lin_ + slope_lin_ * (s_lin_ - s);
+        return ljShape(r0_m_ / r_m, p1_, p2_) - shift_;
+    }
+
+private:
+    double r0_m_;
+    int p1_, p2_;
+    double shift_, s_lin_, phi_lin_ = 0, slope_lin_ = 0;
+};
+
 }  // namespace cellsim::effects

@@ -23,6 +23,7 @@ public:
         p2_ = params_.integer("attractive_exponent");
         // Shifted force: subtract the force at the cutoff so it vanishes continuously there.
         shift_ = params_.boolean("shifted_force") ? ljShape(r0_m_ / rc_m_, p1_, p2_) : 0.0;
+        law_ = BoundedLennardJones(r0_m_, p1_, p2_, shift_, params_.real("linear_below_ratio"));
         world.request.contact_pairs = true;
         world.request.contact_cutoff_m = std::max(world.request.contact_cutoff_m, rc_m_);
     }
@@ -42,7 +43,7 @@ public:
             const double r2 = dx * dx + dy * dy;
             if (r2 >= rc2 || r2 == 0.0) continue;
             const double r = std::sqrt(r2);
-            const double mag = f0_N_ * (ljShape(r0_m_ / r, p1_, p2_) - shift_);
+            const double mag = f0_N_ * law_.forceOverF0(r);
             const double fx = mag * dx / r, fy = mag * dy / r;
             f.fx[a] += fx;
             f.fy[a] += fy;
@@ -70,6 +71,7 @@ public:
 private:
     double f0_N_ = 0, r0_m_ = 0, rc_m_ = 0, shift_ = 0;
     int p1_ = 12, p2_ = 4;
+    BoundedLennardJones law_{1, 12, 4, 0, 0};
 };
 
 const std::vector<ParamSpec>& specs() {
@@ -81,6 +83,9 @@ const std::vector<ParamSpec>& specs() {
         intParam("repulsive_exponent", 12, 1, 24, "p1 (MODEL §0.4 P5: 12)"),
         intParam("attractive_exponent", 4, 0, 23, "p2 (MODEL §0.4 P5: 4)"),
         boolParam("shifted_force", true, "subtract the force at r_c so it vanishes continuously (MODEL §2.4)"),
+        realParam("linear_below_ratio", "1", 0.8, 0.0, 1.0,
+                  "below r = ratio * r0 the force grows linearly (bounded stiffness, the one the dt limit assumes); "
+                  "0 = the pure power law"),
     };
     return s;
 }

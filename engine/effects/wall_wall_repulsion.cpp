@@ -19,6 +19,7 @@ public:
             r0_m_ = *std::min_element(world.wall.rest_length_m.begin(), world.wall.rest_length_m.end());
         p1_ = params_.integer("repulsive_exponent");
         p2_ = params_.integer("attractive_exponent");
+        law_ = BoundedLennardJones(r0_m_, p1_, p2_, 0.0, params_.real("linear_below_ratio"));
         world.request.wall_pairs = true;
         world.request.wall_cutoff_m = std::max(world.request.wall_cutoff_m, r0_m_);
     }
@@ -32,7 +33,7 @@ public:
             const double r2 = dx * dx + dy * dy;
             if (r2 >= r02 || r2 == 0.0) continue;
             const double r = std::sqrt(r2);
-            const double mag = f0_N_ * ljShape(r0_m_ / r, p1_, p2_);
+            const double mag = f0_N_ * law_.forceOverF0(r);
             const double fx = mag * dx / r, fy = mag * dy / r;
             w.fx[k] += fx;
             w.fy[k] += fy;
@@ -50,6 +51,7 @@ public:
 private:
     double f0_N_ = 0, r0_m_ = 0;
     int p1_ = 12, p2_ = 4;
+    BoundedLennardJones law_{1, 12, 4, 0, 0};
 };
 
 const std::vector<ParamSpec>& specs() {
@@ -59,6 +61,8 @@ const std::vector<ParamSpec>& specs() {
                   "r0,ww: the force acts for r < r0,ww; 0 = the wall rest spacing l0 (MODEL §2.5)"),
         intParam("repulsive_exponent", 12, 1, 24, "p1"),
         intParam("attractive_exponent", 4, 0, 23, "p2"),
+        realParam("linear_below_ratio", "1", 0.8, 0.0, 1.0,
+                  "below r = ratio * r0 the force grows linearly (bounded stiffness); 0 = the pure power law"),
     };
     return s;
 }

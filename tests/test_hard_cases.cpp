@@ -1,0 +1,137 @@
+// Hard cases stay numerically stable (ctest -L hard): every scene in assets/scenes/hard runs (shortened
+// where CI time needs it) with all health monitors green at every check. The report prints, per case, the
+// steps run, the worst margin of each monitor (value / limit, < 1 is healthy) and the wall time.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "engine/runner.hpp"
+#include "engine/scene.hpp"
+
+using namespace cellsim;
+
+namespace {
+
+struct Outcome {
+    std::uint64_t steps = 0;
+    double wall_s = 0;
+    bool healthy = true;
+    std::string failure;
+    HealthRecord record;
+};
+
+// Runs a hard scene to its protocol end, or for at most `until_s` of simulated time (the CI cut).
+Outcome runHard(const std::string& name, double until_s = -1) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Runner runner(loadScene(std::string(CELLSIM_SCENE_DIR) + "/hard/" + name + ".toml"));
+    const RunTarget target{until_s, until_s < 0};
+    while (runner.advance(target)) {
+    }
+    Outcome o;
+    o.steps = runner.sim().world().step;
+    o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    o.healthy = runner.healthy();
+    o.failure = runner.failure().message;
+    o.record = runner.health();
+    std::ostringstream m;
+    m.precision(3);
+    m << name << ": " << o.steps << " steps, " << o.wall_s << " s wall, worst margins:";
+    for (int i = 0; i < kMonitorCount; ++i) m << " " << monitorName(static_cast<Monitor>(i)) << " " << o.record.worst[static_cast<std::size_t>(i)];
+    MESSAGE(m.str());
+    return o;
+}
+
+void checkGreen(const Outcome& o) {
+    CHECK_MESSAGE(o.healthy, o.failure);
+    CHECK(o.record.checks > 0);
+    for (int i = 0; i < kMonitorCount; ++i) CHECK(o.record.worst[static_cast<std::size_t>(i)] <= 1.0);
+}
+
+}  // namespace
+
+TEST_CASE("hard: high turgor (Pi = -1.5 MPa)") { checkGreen(runHard("high_turgor")); }
+TEST_CASE("hard: maximal permeability (Lp = 1e-4)") { checkGreen(runHard("max_permeability")); }
+TEST_CASE("hard: zero permeability") { checkGreen(runHard("zero_permeability")); }
+TEST_CASE("hard: osmotic potential jumps -300 -> 0 -> -300 kPa") { checkGreen(runHard("osmotic_jumps")); }
+TEST_CASE("hard: coarse resolution (N_f = 100), 200 us") { checkGreen(runHard("coarse", 200e-6)); }
+// The fine case costs ~0.4 ms per step; CI runs its first 20 us (10^4 steps), the inflow transient.
+TEST_CASE("hard: fine resolution (N_f = 4000), first 20 us") { checkGreen(runHard("fine", 20e-6)); }
+TEST_CASE("hard: dt at 95 % of the stability limit") { checkGreen(runHard("dt_near_limit")); }
+// 10^6 steps take about a minute here; CI runs 2 x 10^5 (1 ms), the full run is `cellsim run --scene
+// hard/long_run --steady` (docs/hard_cases.md).
+TEST_CASE("hard: long run, first 2e5 steps") { checkGreen(runHard("long_run", 1e-3)); }
+TEST_CASE("hard: stiff (beam) bending wall") { checkGreen(runHard("stiff_bending")); }
+TEST_CASE("hard: fluid seeded touching the wall") { checkGreen(runHard("touching_wall")); }
+TEST_CASE("hard: extreme drying to X/X0 = 0.15") {
+    const Outcome o = runHard("extreme_drying");
+    checkGreen(o);
+}
+
+TEST_CASE("hard: random live changes of Pi, Lp and Psi_e every 50 steps for 1e5 steps stay stable") {
+    // The app's default scene (the drying recipe), its protocol replaced by one long stage so that only the
+    // random changes drive it. Pi in [-1.5 MPa, 0] and Psi_e in [-1 MPa, 0] span the classroom presets and
+    // the hard cases; Lp spans 1e-12 ... 1e-4 and beyond: values outside a parameter's range (Lp > 1e-4,
+    // Pi > 0, Psi_e > 0) must be clamped, never accepted.
+    Scene scene = loadScene(std::string(CELLSIM_SCENE_DIR) + "/drying_cell.toml");
+    scene.stages = {Stage{"random changes", {}, 0.0, false, 1.0, false}};
+    Runner runner(std::move(scene));
+    Simulation& sim = runner.sim();
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<double> pi(-1.5e6, 1e5), lp_exp(-12, -3.5), psi(-1e6, 1e5);
+    int clamped = 0;
+    while (sim.world().step < 100000 && runner.healthy()) {
+        const double t = sim.world().time_s + 50 * sim.world().dt_s;
+        while (runner.advance(RunTarget{t, false})) {
+        }
+        clamped += !sim.setParameter("osmotic_transport", "osmotic_potential_Pa", pi(rng)).empty();
+        clamped += !sim.setParameter("osmotic_transport", "permeability_m_Pa_s", std::pow(10.0, lp_exp(rng))).empty();
+        clamped += !sim.setParameter("osmotic_transport", "external_potential_Pa", psi(rng)).empty();
+        CHECK(sim.parameter("osmotic_transport", "permeability_m_Pa_s") <= 1e-4);
+        CHECK(sim.parameter("osmotic_transport", "osmotic_potential_Pa") <= 0.0);
+    }
+    CHECK_MESSAGE(runner.healthy(), runner.failure().message);
+    CHECK(sim.world().step >= 100000);
+    CHECK(clamped > 0);  // the generator does leave the ranges, so the clamp path was exercised
+    MESSAGE("random changes: " << sim.world().step << " steps, " << clamped << " clamped values, worst speed margin "
+                               << runner.health().worst[static_cast<std::size_t>(Monitor::Speed)]);
+}
+
+TEST_CASE("hard: dt at 200 % of the limit, forced past the guard, is caught with a diagnosis and no NaN out") {
+    namespace fs = std::filesystem;
+    const fs::path out = fs::temp_directory_path() / "cellsim_unstable_test";
+    fs::remove_all(out);
+    const std::string cmd = std::string(CELLSIM_BINARY) + " run --scene fresh_cell --until 100e-6 --allow-unstable-dt " +
+                            "--param numerics.dt_s=1.318e-8 --out " + out.string() + " > " + (out.string() + ".log") +
+                            " 2>&1";
+    const int status = std::system(cmd.c_str());
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 3);
+    std::ifstream log(out.string() + ".log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    CHECK(text.find("health check '") != std::string::npos);
+    CHECK(text.find(" at step ") != std::string::npos);
+    CHECK(fs::exists(out / "last_good.state"));
+    for (const char* f : {"summary.json", "timeseries.csv", "stages.csv"}) {
+        std::ifstream in(out / f);
+        const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        INFO(f);
+        CHECK(!body.empty());
+        CHECK(body.find("nan") == std::string::npos);
+        CHECK(body.find("inf") == std::string::npos);
+    }
+    // The saved state is valid but carries the forced time step: continuing it without the flag is refused.
+    const std::string resume = std::string(CELLSIM_BINARY) + " run --scene fresh_cell --until 1e-3 --load-state " +
+                               (out / "last_good.state").string() + " --out " + (out / "resume").string() + " >/dev/null 2>&1";
+    const int rs = std::system(resume.c_str());
+    CHECK(WEXITSTATUS(rs) == 2);
+    CHECK_FALSE(fs::exists(out / "resume" / "summary.json"));
+    fs::remove_all(out);
+}
