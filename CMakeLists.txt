@@ -14,6 +14,11 @@ option(CELLSIM_NATIVE "Optimise for the building machine's CPU (-march=native): 
 if(CELLSIM_NATIVE)
   add_compile_options(-march=native)
 endif()
+option(CELLSIM_FUZZ "Build the libFuzzer targets (clang): instruments everything with ASan/UBSan" OFF)
+if(CELLSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 option(CELLSIM_WITH_GL "Build the renderer (OSMesa headless and GLFW window) and the ImGui app" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -28,6 +33,10 @@ if(CELLSIM_WITH_GL)
   add_subdirectory(render)
 endif()
 add_subdirectory(app)
+
+if(CELLSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,6 +1,8 @@
 #include "engine/runner.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "engine/input_error.hpp"
@@ -30,7 +32,13 @@ Runner::Runner(Scene scene, SimulationOptions options)
 }
 
 void Runner::load(const std::string& path) {
-    loadState(path, sim_, protocol_, record_);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open state file");
+    loadBytes(std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path);
+}
+
+void Runner::loadBytes(std::vector<std::uint8_t> bytes, const std::string& path) {
+    loadStateBytes(std::move(bytes), path, sim_, protocol_, record_);
     const StepBudget b = sim_.stepBudget();
     if (b.dt_s > b.limit_s && !allow_unstable_dt_)
         throw InputError(path + ": the saved time step " + std::to_string(b.dt_s) + " s exceeds the stability limit " +

@@ -40,6 +40,7 @@ public:
     void keepLastGoodState(bool keep) { keep_last_good_ = keep; }
     // Continue from a state file (same scene); the clock and step count continue from it.
     void load(const std::string& path);
+    void loadBytes(std::vector<std::uint8_t> bytes, const std::string& source);  // a state file's bytes
     void save(const std::string& path);
 
 private:

@@ -134,10 +134,17 @@ void Simulation::serialize(StateArchive& ar) {
     ar.expect(static_cast<std::uint64_t>(world_.wall.size()), "number of wall beads");
     ar.expect(static_cast<std::uint64_t>(effects_.size()), "number of effects");
     cellsim::serialize(ar, world_);
+    if (!ar.saving()) validateLoadedWorld(ar, world_);
     for (std::size_t i = 0; i < effects_.size(); ++i) {
         ar.expect(effect_names_[i], "effect list");
         ar.expect(static_cast<std::uint64_t>(effects_[i]->params().values().size()), "effect parameter count");
         ar.io(effects_[i]->params().values());
+        if (!ar.saving()) {
+            const ParamSet& ps = effects_[i]->params();
+            for (std::size_t k = 0; k < ps.specs().size(); ++k)
+                if (!ParamSet::validateNumber(ps.specs()[k], ps.number(static_cast<int>(k))).empty())
+                    ar.fail("parameter " + effect_names_[i] + "." + ps.specs()[k].key + " out of its range");
+        }
         effects_[i]->serializeState(ar);
         ar.io(effect_stats_[i].calls);
         ar.io(effect_stats_[i].seconds);

@@ -41,6 +41,11 @@ void loadState(const std::string& path, Simulation& sim, Protocol& protocol, Hea
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open state file");
     std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    loadStateBytes(std::move(bytes), path, sim, protocol, health);
+}
+
+void loadStateBytes(std::vector<std::uint8_t> bytes, const std::string& path, Simulation& sim, Protocol& protocol,
+                    HealthRecord& health) {
     if (bytes.size() < kHeader || std::memcmp(bytes.data(), kMagic, 8) != 0)
         throw InputError(path + ": not a cellsim state file (bad magic)");
     std::uint32_t version = 0;

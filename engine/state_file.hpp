@@ -17,5 +17,8 @@ void writeStateFile(const std::string& path, const std::vector<std::uint8_t>& pa
 
 void saveState(const std::string& path, Simulation& sim, Protocol& protocol, HealthRecord& health);
 void loadState(const std::string& path, Simulation& sim, Protocol& protocol, HealthRecord& health);  // InputError
+// The same from the bytes of a state file (the fuzzer's entry point); `source` names it in messages.
+void loadStateBytes(std::vector<std::uint8_t> bytes, const std::string& source, Simulation& sim, Protocol& protocol,
+                    HealthRecord& health);
 
 }  // namespace cellsim
