@@ -1,0 +1,87 @@
+// State save/restore: a loaded state continues the scene's clock and step count and reproduces a single
+// uninterrupted run bit for bit; damaged files are refused with a clear message.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "engine/input_error.hpp"
+#include "engine/runner.hpp"
+#include "engine/scene.hpp"
+
+using namespace cellsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+Scene freshScene() { return loadScene(std::string(CELLSIM_SCENE_DIR) + "/fresh_cell.toml"); }
+
+void runTo(Runner& r, double t_s) {
+    while (r.advance(RunTarget{t_s, false})) {
+    }
+    REQUIRE(r.healthy());
+}
+
+std::vector<char> readAll(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST_CASE("save at t1 (between two samples), load, continue to t2 == one run to t2, bit for bit") {
+    const fs::path file = fs::temp_directory_path() / "cellsim_state_test.state";
+    const double t1 = 20.0025e-6, t2 = 40e-6;  // t1 = 4000.5 steps: not on the 100-step sample grid
+    Runner whole(freshScene());
+    runTo(whole, t2);
+    Runner first(freshScene());
+    runTo(first, t1);
+    first.save(file.string());
+    Runner second(freshScene());
+    second.load(file.string());
+    CHECK(second.sim().world().step == first.sim().world().step);
+    CHECK(second.sim().world().time_s == first.sim().world().time_s);
+    runTo(second, t2);
+    CHECK(second.sim().world().step == whole.sim().world().step);
+    CHECK(second.sim().stateHash() == whole.sim().stateHash());
+    const Measurements a = whole.last(), b = second.last();
+    CHECK(a.turgor_Pa == b.turgor_Pa);
+    CHECK(a.area_m2 == b.area_m2);
+    CHECK(a.mass_kg == b.mass_kg);
+    CHECK(a.water_balance_rel == b.water_balance_rel);
+    CHECK(whole.health().checks == second.health().checks);
+    fs::remove(file);
+}
+
+TEST_CASE("damaged or foreign state files are refused with a message naming the file") {
+    const fs::path file = fs::temp_directory_path() / "cellsim_state_damaged.state";
+    Runner r(freshScene());
+    runTo(r, 1e-6);
+    r.save(file.string());
+    const std::vector<char> good = readAll(file);
+    auto refused = [&](std::vector<char> bytes, const char* expected) {
+        const fs::path bad = fs::temp_directory_path() / "cellsim_state_bad.state";
+        std::ofstream(bad, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        Runner target(freshScene());
+        CHECK_THROWS_WITH_AS(target.load(bad.string()), doctest::Contains(expected), InputError);
+        fs::remove(bad);
+    };
+    std::vector<char> v = good;
+    v[0] = 'X';
+    refused(v, "bad magic");
+    v = good;
+    v.resize(v.size() - 10);
+    refused(v, "truncated");
+    v = good;
+    v[v.size() / 2] ^= 0x5a;
+    refused(v, "checksum");
+    v = good;
+    v[8] = 7;  // version
+    refused(v, "format version 7");
+    // A state of another scene: the names and counts are checked.
+    Runner other(loadScene(std::string(CELLSIM_SCENE_DIR) + "/hoop_validation.toml"));
+    CHECK_THROWS_WITH_AS(other.load(file.string()), doctest::Contains("scene name differs"), InputError);
+    fs::remove(file);
+}
