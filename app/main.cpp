@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
         a::addRunCommand(app),
         a::addScenesCommand(app),
         a::addEffectsCommand(app),
+        a::addSweepCommand(app),
+        a::addSweepStateCommand(app),
 #ifdef CELLSIM_HAVE_RENDER
         a::addRenderCommand(app),
         a::addFigure3Command(app),
@@ -34,6 +36,10 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < all.size() && i < actions.size(); ++i)
             if (all[i] == chosen.front()) return actions[i]();
     }
+#ifdef CELLSIM_HAVE_GUI
+    // No subcommand: open the classroom window on the default scene when there is a display.
+    if (chosen.empty() && a::displayAvailable()) return gui();
+#endif
     std::cout << app.help();
     return 0;
 }

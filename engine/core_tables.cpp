@@ -23,6 +23,11 @@ const std::vector<ParamSpec>& geometrySpecs() {
         realParam("rest_density_kg_m3", "kg m^-3", 1000.0, 1.0, 1e5, "fluid reference density rho0 (MODEL §1.1)"),
         realParam("smoothing_ratio", "1", 1.2, 0.5, 4.0, "h / Delta (seed Table 1: 1.2)"),
         boolParam("wall_fixed", false, "hold the wall beads in place (a rigid ring, e.g. the fluid_only scene)"),
+        realParam("fluid_mass_fraction", "1", 1.0, 0.01, 1.0,
+                  "phi: start with phi of the fresh fluid, the lattice scaled by sqrt(phi) (MODEL §4.2 P1 step 1)"),
+        intParam("wall_wave_mode", 0, 0, 64,
+                 "with phi < 1: start the wall as r = R sqrt(phi) + a sin(n theta), a chosen so its length is the "
+                 "fresh rest perimeter, unstressed and already warped (MODEL §4.2 P1 step 2); 0 = a circle"),
         intParam("wall_mode", 0, 0, 64, "initial wall shape perturbation r = R (1 + a cos(n theta)): n (0 = none)"),
         realParam("wall_mode_amplitude", "1", 0.0, 0.0, 0.5, "relative amplitude a of that perturbation"),
     };

@@ -23,7 +23,7 @@ const std::vector<EffectInfo>& effectRegistry() {
         effects::wallFluidContactInfo(),  effects::wallSpringInfo(),     effects::wallDashpotInfo(),
         effects::wallBendingInfo(),       effects::wallWallRepulsionInfo(), effects::settlingDampingInfo(),
         effects::leapfrogInfo(),          effects::xsphInfo(),           effects::osmoticTransportInfo(),
-        effects::smoothingRescaleInfo(),
+        effects::smoothingRescaleInfo(),  effects::wallContractionInfo(),
     };
     return table;
 }

@@ -1,6 +1,7 @@
 #include "engine/protocol.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace cellsim {
 
@@ -14,6 +15,7 @@ void Protocol::beginStage() {
     const Stage& st = stages()[stage_];
     stage_started_ = true;
     stage_start_s_ = sim_.world().time_s;
+    stage_wall_start_ = std::chrono::steady_clock::now();
     detector_.reset();
     ramp_from_.clear();
     for (const ParamChange& c : st.changes) {
@@ -48,7 +50,11 @@ void Protocol::endStage(bool steady) {
     r.start_s = stage_start_s_;
     r.end_s = sim_.world().time_s;
     r.steady = steady;
+    r.fresh_reference = st.fresh_reference;
+    r.sweep_state = st.sweep_state;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - stage_wall_start_).count();
     r.end = last_;
+    r.shape = measureShape(sim_.world(), sim_.world().contact_r0_m);
     records_.push_back(r);
     if (st.fresh_reference) {
         fresh_.valid = true;
@@ -83,7 +89,11 @@ void Protocol::serialize(StateArchive& ar) {
         ar.io(r.start_s);
         ar.io(r.end_s);
         ar.io(r.steady);
+        ar.io(r.fresh_reference);
+        ar.io(r.sweep_state);
+        ar.io(r.wall_s);
         ar.ioPod(r.end);
+        ar.ioPod(r.shape);
     }
     ar.ioPod(fresh_);
     std::uint64_t nn = notes_.size();

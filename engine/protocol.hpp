@@ -2,10 +2,12 @@
 // Runs a scene's stages: applies each stage's parameter changes (at once, or ramped linearly), measures every
 // sample interval, ends a stage at steady state (MODEL §6.3) or after its duration, records the state at the
 // end of each stage, and captures the fresh reference (X0, A0, D0, P0; MODEL §4.1).
+#include <chrono>
 #include <string>
 #include <vector>
 
 #include "engine/diagnostics.hpp"
+#include "engine/shape_metrics.hpp"
 #include "engine/simulation.hpp"
 #include "engine/steady_state.hpp"
 
@@ -16,7 +18,11 @@ struct StageRecord {
     std::string label;
     double start_s = 0, end_s = 0;  // simulated time [s]
     bool steady = false;            // ended by the steady test (not by its time limit)
+    bool fresh_reference = false;   // the stage defines the fresh reference
+    bool sweep_state = false;       // the stage is a point of a drying sweep
+    double wall_s = 0;              // wall-clock time the stage took [s] (the last stage of a per-case run: all)
     Measurements end;               // state at its end
+    ShapeMetrics shape;             // soundness of the shape at its end (MODEL §4.4)
 };
 
 struct FreshReference {
@@ -54,6 +60,7 @@ private:
     bool stage_started_ = false;
     bool just_sampled_ = false;
     double stage_start_s_ = 0;
+    std::chrono::steady_clock::time_point stage_wall_start_ = std::chrono::steady_clock::now();
     std::vector<double> ramp_from_;  // values at the stage start, per change
     SteadyStateDetector detector_;
     Measurements last_;

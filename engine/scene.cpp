@@ -124,6 +124,8 @@ public:
                 (key == "duration_s" ? st.duration_s : st.ramp_s) = value(spec, v, where + " key '" + key + "'");
             } else if (key == "fresh_reference") {
                 st.fresh_reference = value(boolParam(key, false, ""), v, where + " key 'fresh_reference'") != 0;
+            } else if (key == "state") {
+                st.sweep_state = value(boolParam(key, false, ""), v, where + " key 'state'") != 0;
             } else if (v.is_table()) {
                 if (!scene.hasEffect(key))
                     fail(k.source(), where + ": table '" + key + "' is not an effect of this scene; effects listed: " +
@@ -140,8 +142,39 @@ public:
                 }
             } else {
                 fail(k.source(), where + ": unknown key '" + key +
-                                     "'; valid keys: label, until, duration_s, ramp_s, fresh_reference, "
+                                     "'; valid keys: label, until, duration_s, ramp_s, fresh_reference, state, "
                                      "or a table named after an effect");
+            }
+        }
+        return st;
+    }
+
+    SweepState sweepState(const toml::table& t, const Scene& scene, std::size_t index) const {
+        SweepState st;
+        st.label = "state " + std::to_string(index + 1);
+        const std::string where = "[[state]] #" + std::to_string(index + 1);
+        for (auto&& [k, v] : t) {
+            const std::string key(k.str());
+            if (key == "label") {
+                if (!v.is_string()) fail(v.source(), where + " key 'label': expected a string; got " + describe(v));
+                st.label = v.as_string()->get();
+            } else if (key == "fresh_reference") {
+                st.fresh_reference = value(boolParam(key, false, ""), v, where + " key 'fresh_reference'") != 0;
+            } else if (v.is_table() && scene.tables.count(key)) {
+                const ParamSet& set = scene.table(key);
+                for (auto&& [pk, pv] : *v.as_table()) {
+                    const std::string pkey(pk.str());
+                    const int i = set.indexOf(pkey);
+                    if (i < 0)
+                        fail(pk.source(), where + ": unknown key '" + pkey + "' in [state." + key +
+                                              "]; valid keys: " + validKeys(set.specs()));
+                    const ParamSpec& spec = set.specs()[static_cast<std::size_t>(i)];
+                    st.changes.push_back({key, pkey, value(spec, pv, where + " [" + key + "] key '" + pkey + "'")});
+                }
+            } else {
+                fail(k.source(), where + ": unknown key '" + key +
+                                     "'; valid keys: label, fresh_reference, or a table of the scene (geometry, an "
+                                     "effect, ...)");
             }
         }
         return st;
@@ -179,8 +212,8 @@ public:
         for (auto&& [k, v] : root) {
             const std::string key(k.str());
             if (key == "name" || key == "category" || key == "description" || key == "effects") continue;
-            if (key == "stage") {
-                if (!v.is_array_of_tables()) fail(v.source(), "key 'stage': expected [[stage]] tables");
+            if (key == "stage" || key == "state") {
+                if (!v.is_array_of_tables()) fail(v.source(), "key '" + key + "': expected [[" + key + "]] tables");
                 continue;  // after all tables are read
             }
             if (!v.is_table()) fail(k.source(), "unknown top-level key '" + key + "'");
@@ -198,7 +231,11 @@ public:
             std::size_t i = 0;
             for (const toml::node& n : *st->as_array()) scene.stages.push_back(stage(*n.as_table(), scene, i++));
         }
-        if (scene.stages.empty()) scene.stages.push_back(Stage{"run", {}, 0, true, 1e-3, false});
+        if (scene.stages.empty()) scene.stages.push_back(Stage{"run", {}, 0, true, 1e-3, false, false});
+        if (const toml::node* st = root.get("state")) {
+            std::size_t i = 0;
+            for (const toml::node& n : *st->as_array()) scene.states.push_back(sweepState(*n.as_table(), scene, i++));
+        }
         return scene;
     }
 
@@ -273,6 +310,19 @@ double parseValueText(const ParamSpec& spec, const std::string& text, const std:
     }
     }
     return 0;
+}
+
+Scene sceneForState(const Scene& scene, std::size_t index) {
+    if (index >= scene.states.size())
+        throw InputError(scene.path + ": sweep state " + std::to_string(index) + " does not exist (the scene has " +
+                         std::to_string(scene.states.size()) + ")");
+    Scene s = scene;
+    for (const ParamChange& c : scene.states[index].changes) {
+        ParamSet& set = s.table(c.table);
+        set.setNumber(set.indexOf(c.key), c.value);
+    }
+    s.states.clear();
+    return s;
 }
 
 void applyOverride(Scene& scene, const std::string& assignment) {

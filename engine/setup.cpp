@@ -28,6 +28,43 @@ double latticeSpacingFor(std::size_t n, double radius_m, double clearance) {
     return lo;
 }
 
+namespace {
+
+// Beads on the closed curve r(theta) = r_mean + a sin(n theta), at equal arc length.
+std::vector<std::pair<double, double>> wavyRing(double r_mean, double a, int n, std::size_t beads) {
+    const int samples = 20000;
+    std::vector<double> x(samples + 1), y(samples + 1), s(samples + 1, 0.0);
+    for (int i = 0; i <= samples; ++i) {
+        const double th = 2.0 * std::numbers::pi * i / samples;
+        const double r = r_mean + a * std::sin(n * th);
+        x[i] = r * std::cos(th);
+        y[i] = r * std::sin(th);
+        if (i > 0) s[i] = s[i - 1] + std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
+    }
+    std::vector<std::pair<double, double>> out;
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < beads; ++k) {
+        const double target = s[samples] * static_cast<double>(k) / static_cast<double>(beads);
+        while (j + 1 < static_cast<std::size_t>(samples) && s[j + 1] < target) ++j;
+        const double t = (target - s[j]) / (s[j + 1] - s[j]);
+        out.emplace_back(x[j] + t * (x[j + 1] - x[j]), y[j] + t * (y[j + 1] - y[j]));
+    }
+    return out;
+}
+
+// Perimeter of the bead polygon of wavyRing.
+double wavyPerimeter(double r_mean, double a, int n, std::size_t beads) {
+    const auto p = wavyRing(r_mean, a, n, beads);
+    double l = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        const auto& q = p[(k + 1) % p.size()];
+        l += std::hypot(q.first - p[k].first, q.second - p[k].second);
+    }
+    return l;
+}
+
+}  // namespace
+
 World buildWorld(const Scene& scene) {
     const ParamSet& g = scene.table("geometry");
     const ParamSet& num = scene.table("numerics");
@@ -48,11 +85,27 @@ World buildWorld(const Scene& scene) {
     wall.fixed = g.boolean("wall_fixed");
     // Rest length = chord of the regular polygon on R_w (MODEL §0.4 P6: 4.7116 um for 100 beads on 75 um).
     const double chord = 2.0 * radius * std::sin(std::numbers::pi / static_cast<double>(nw));
-    for (std::size_t k = 0; k < nw; ++k) {
-        const double th = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(nw);
-        const double r = radius * (1.0 + (mode > 0 ? amp * std::cos(mode * th) : 0.0));
-        wall.x.push_back(r * std::cos(th));
-        wall.y.push_back(r * std::sin(th));
+    const double phi = g.real("fluid_mass_fraction");
+    const int wave = g.integer("wall_wave_mode");
+    if (phi < 1.0 && wave > 0) {
+        // The wall at its fresh rest perimeter N l0, warped around the reduced fluid: bisect the amplitude.
+        const double r_mean = radius * std::sqrt(phi), target = static_cast<double>(nw) * chord;
+        double lo = 0, hi = r_mean;
+        for (int it = 0; it < 60; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (wavyPerimeter(r_mean, mid, wave, nw) < target ? lo : hi) = mid;
+        }
+        for (const auto& [x, y] : wavyRing(r_mean, 0.5 * (lo + hi), wave, nw)) {
+            wall.x.push_back(x);
+            wall.y.push_back(y);
+        }
+    } else {
+        for (std::size_t k = 0; k < nw; ++k) {
+            const double th = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(nw);
+            const double r = radius * (1.0 + (mode > 0 ? amp * std::cos(mode * th) : 0.0));
+            wall.x.push_back(r * std::cos(th));
+            wall.y.push_back(r * std::sin(th));
+        }
     }
     wall.vx.assign(nw, 0.0);
     wall.vy.assign(nw, 0.0);
@@ -68,11 +121,17 @@ World buildWorld(const Scene& scene) {
     const std::size_t nf = static_cast<std::size_t>(g.integer("fluid_particles"));
     const double clearance = g.real("fluid_clearance_ratio");
     const double given = g.real("fluid_spacing_m");
-    double spacing = given > 0 ? given : (nf > 0 ? latticeSpacingFor(nf, radius, clearance) : 0.0);
+    // With phi < 1 the same lattice is scaled by sqrt(phi): the same count, at rho0, in the disc R sqrt(phi).
+    double spacing = (given > 0 ? given : (nf > 0 ? latticeSpacingFor(nf, radius, clearance) : 0.0)) * std::sqrt(phi);
     auto& f = w.fluid;
     if (spacing > 0 && (nf > 0 || given > 0)) {
         // Keep the lattice inside the innermost wall point when the wall starts perturbed.
-        const double limit = radius * (1.0 - (mode > 0 ? amp : 0.0)) - clearance * spacing;
+        double limit = radius * std::sqrt(phi) * (1.0 - (mode > 0 ? amp : 0.0)) - clearance * spacing;
+        if (phi < 1.0 && wave > 0) {
+            double inner = radius;
+            for (std::size_t k = 0; k < nw; ++k) inner = std::min(inner, std::hypot(wall.x[k], wall.y[k]));
+            limit = std::min(radius * std::sqrt(phi) - clearance * spacing, inner - 0.5 * spacing - 3e-6);
+        }
         const int n = static_cast<int>(std::ceil(limit / spacing)) + 1;
         for (int j = -n; j < n; ++j)
             for (int i = -n; i < n; ++i) {

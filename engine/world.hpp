@@ -87,6 +87,7 @@ struct World {
     double dt_prev_s = 5e-9;               // time step of the previous step [s] (differs when dt follows h)
     KernelType kernel = KernelType::Quartic;
     double bulk_modulus_Pa = 20e6;         // K of the equation of state (set by the pressure effect)
+    double contact_r0_m = 3e-6;            // wall-fluid contact distance r0 (set by wall_fluid_contact)
 
     WallState wall;
     VirtualBeads virt;

@@ -14,6 +14,7 @@ void serialize(StateArchive& ar, World& w) {
     ar.io(kernel);
     w.kernel = static_cast<KernelType>(kernel);
     ar.io(w.bulk_modulus_Pa);
+    ar.io(w.contact_r0_m);
 
     auto& s = w.wall;
     for (auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.vx_pred, &s.vy_pred, &s.fx, &s.fy, &s.ax_prev, &s.ay_prev,

@@ -25,6 +25,7 @@ public:
         shift_ = params_.boolean("shifted_force") ? ljShape(r0_m_ / rc_m_, p1_, p2_) : 0.0;
         law_ = BoundedLennardJones(r0_m_, p1_, p2_, shift_, params_.real("linear_below_ratio"));
         world.request.contact_pairs = true;
+        world.contact_r0_m = r0_m_;
         world.request.contact_cutoff_m = std::max(world.request.contact_cutoff_m, rc_m_);
     }
     void run(Phase, World& world) override {

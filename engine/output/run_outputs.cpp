@@ -57,10 +57,12 @@ void TimeseriesWriter::write(const Measurements& m) { row(file_.stream(), m); }
 std::string stagesCsv(const std::vector<StageRecord>& records, double height_m) {
     std::ostringstream o;
     o.precision(17);
-    o << "stage,label,start_s,end_s,steady," << kColumns << ",tension_over_PRH\n";
+    o << "stage,label,start_s,end_s,wall_s,steady,fresh_reference,sweep_state," << kColumns
+      << ",tension_over_PRH,spacing_m,fluid_area_m2,gap_layer_m2,area_balance,void_fraction,fluid_pieces,"
+         "min_lobe_particles,necks,circularity,roundness,elongation,compactness\n";
     for (const auto& r : records) {
-        o << r.index + 1 << ',' << '"' << r.label << '"' << ',' << r.start_s << ',' << r.end_s << ','
-          << (r.steady ? 1 : 0) << ',';
+        o << r.index + 1 << ',' << '"' << r.label << '"' << ',' << r.start_s << ',' << r.end_s << ',' << r.wall_s
+          << ',' << (r.steady ? 1 : 0) << ',' << (r.fresh_reference ? 1 : 0) << ',' << (r.sweep_state ? 1 : 0) << ',';
         row(o, r.end);
         std::string line = o.str();
         line.pop_back();  // drop the newline row() wrote, to append one more column
@@ -68,7 +70,11 @@ std::string stagesCsv(const std::vector<StageRecord>& records, double height_m) 
         o << line;
         const double radius = std::sqrt(r.end.area_m2 / 3.14159265358979323846);
         const double prh = r.end.turgor_Pa * radius * height_m;
-        o << ',' << (prh != 0 ? r.end.mean_tension_N / prh : 0.0) << '\n';
+        o << ',' << (prh != 0 ? r.end.mean_tension_N / prh : 0.0);
+        const ShapeMetrics& sh = r.shape;
+        o << ',' << sh.spacing_m << ',' << sh.fluid_area_m2 << ',' << sh.gap_layer_m2 << ',' << sh.area_balance << ','
+          << sh.void_fraction << ',' << sh.fluid_pieces << ',' << sh.min_lobe_particles << ',' << sh.necks << ','
+          << r.end.circularity << ',' << r.end.roundness << ',' << r.end.elongation << ',' << r.end.compactness << '\n';
     }
     return o.str();
 }

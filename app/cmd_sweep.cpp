@@ -1,0 +1,329 @@
+// cellsim sweep: every drying state of a scene to steady state, and the paper's figure 4 from them.
+// A per-case scene ([[state]] tables, protocol P1) runs its states in parallel (--jobs); a continuous scene
+// (protocol P2) is one run whose stages marked `state = true` are the states (the drying path matters: each
+// level starts from the one before, as in an oven). Either way every state's run writes
+// DIR/states/NN/stages.csv and a state file per stage end, and the figures are made from those files, so
+// `--emit-jobs` (one `cellsim run` line per state, for GNU parallel or a Slurm array) and `--merge` give the
+// same outputs as a local sweep.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.hpp"
+#include "app/scene_paths.hpp"
+#include "engine/input_error.hpp"
+#include "engine/output/atomic_file.hpp"
+#include "engine/output/run_outputs.hpp"
+#include "engine/runner.hpp"
+#include "engine/scene.hpp"
+#include "engine/sweep.hpp"
+#ifdef CELLSIM_HAVE_RENDER
+#include "render/headless_renderer.hpp"
+#include "render/image_compose.hpp"
+#include "render/png_writer.hpp"
+#include "render/side_by_side.hpp"
+#endif
+
+namespace cellsim::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SweepArgs {
+    std::string scene, out, emit_jobs;
+    std::vector<std::string> merge, references;
+    int jobs = 2;
+};
+
+std::string stateDir(const fs::path& out, std::size_t j) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%02zu", j % 100000);
+    return (out / "states" / name).string();
+}
+
+// One state's run: the scene's protocol to its end; stages.csv and a state file at each stage end.
+void runState(const Scene& scene, const std::string& dir) {
+    fs::create_directories(dir);
+    Runner runner{Scene(scene)};
+    std::size_t saved = 0;
+    while (runner.advance(RunTarget{-1, true}) || runner.protocol().records().size() > saved) {
+        while (runner.protocol().records().size() > saved) {
+            char name[32];
+            std::snprintf(name, sizeof name, "stage_%02zu.state", ++saved);
+            runner.save((fs::path(dir) / name).string());
+        }
+        if (!runner.healthy() || runner.protocol().done()) break;
+    }
+    writeFileAtomic((fs::path(dir) / "stages.csv").string(),
+                    stagesCsv(runner.protocol().records(), runner.sim().world().height_m));
+    if (!runner.healthy()) throw std::runtime_error(dir + ": " + runner.failure().message);
+}
+
+std::vector<Scene> stateScenes(const Scene& scene) {
+    std::vector<Scene> out;
+    if (scene.states.empty()) {
+        out.push_back(scene);
+        return out;
+    }
+    for (std::size_t j = 0; j < scene.states.size(); ++j) {
+        Scene s = sceneForState(scene, j);
+        // In a per-case sweep each run's last stage is its state; the reference case marks its own.
+        for (auto& st : s.stages) st.sweep_state = st.fresh_reference = false;
+        s.stages.back().sweep_state = true;
+        s.stages.back().label = scene.states[j].label;
+        s.stages.back().fresh_reference = scene.states[j].fresh_reference;
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
+void runAll(const std::vector<Scene>& scenes, const fs::path& out, int jobs) {
+    std::atomic<std::size_t> next{0};
+    std::mutex mutex;
+    std::string error;
+    auto worker = [&] {
+        for (std::size_t j; (j = next++) < scenes.size();) {
+            try {
+                runState(scenes[j], stateDir(out, j));
+                std::lock_guard<std::mutex> lock(mutex);
+                std::fprintf(stderr, "  state %zu/%zu done\n", j + 1, scenes.size());
+            } catch (const std::exception& e) {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (error.empty()) error = e.what();
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < std::max(1, std::min<int>(jobs, static_cast<int>(scenes.size()))); ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    if (!error.empty()) throw std::runtime_error(error);
+}
+
+std::string gnuplotScript(const std::vector<ReferenceSet>& refs) {
+    std::ostringstream g;
+    g << "# Figure 4 of the seed paper from figure4.csv (model) and the reference sets; restyle freely.\n"
+         "set terminal pngcairo size 1800,600 font 'DejaVu Sans,16' linewidth 2\n"
+         "set output 'figure4.png'\n"
+         "set datafile separator ','\n"
+         "set termoption noenhanced\nset key bottom right font ',12' spacing 1.1\nset grid\nset xrange [0:1.05]\nset yrange [0:1.15]\n"
+         "set xlabel 'X/X0 (moisture content)'\n"
+         "set multiplot layout 1,3\n";
+    const char* panels[3][3] = {{"A_over_A0", "(a) cell area A/A0", "A/A0"},
+                                {"Deq_over_D0", "(b) cell diameter D/D0 (equivalent; Feret grey)", "D/D0"},
+                                {"P_over_P0", "(c) cell perimeter P/P0", "P/P0"}};
+    for (int i = 0; i < 3; ++i) {
+        const std::string col = panels[i][0];
+        g << "set title '" << panels[i][1] << "'\nset ylabel '" << panels[i][2] << "'\n";
+        g << "f" << i << "(x) = a" << i << "*x + b" << i << "\n";
+        g << "fit f" << i << "(x) 'figure4.csv' using 'X_over_X0':'" << col << "' via a" << i << ", b" << i << "\n";
+        g << "plot 'figure4.csv' using 'X_over_X0':'" << col << "' with points pt 7 ps 1.8 lc rgb '#1f4e9c' title 'model', \\\n"
+          << "     f" << i << "(x) with lines lc rgb '#1f4e9c' title sprintf('fit %.2f X + %.2f', a" << i << ", b" << i << ")";
+        if (i == 1) g << ", \\\n     'figure4.csv' using 'X_over_X0':'Dferet_over_D0' with points pt 5 ps 1.4 lc rgb '#7f7f7f' title 'model, Feret'";
+        for (const auto& r : refs) {
+            const std::string rcol = (i == 1 && r.table.column(col) < 0) ? "Dferet_over_D0" : col;
+            const int cy = r.table.column(rcol), cx = r.table.column("X_over_X0");
+            if (cy < 0) continue;
+            const std::string name = r.name + (rcol != col ? " (Feret)" : "");
+            g << ", \\\n     '" << r.name << ".csv' using 'X_over_X0':'" << rcol
+              << "' with points pt 9 ps 2.2 lc rgb '#c0392b' title '" << name << "'";
+            const std::string level_title = r.name.substr(0, 24) + ": end of drying, X not stated";
+            // Rows whose moisture the source does not state are levels, drawn dashed, not points.
+            for (const auto& row : r.table.rows)
+                if (cx >= 0 && !std::isfinite(row[static_cast<std::size_t>(cx)]) && std::isfinite(row[static_cast<std::size_t>(cy)]))
+                    g << ", \\\n     " << row[static_cast<std::size_t>(cy)]
+                      << " with lines dt 2 lc rgb '#c0392b' title '" << level_title << "'";
+        }
+        g << "\n";
+    }
+    g << "unset multiplot\n";
+    return g.str();
+}
+
+#ifdef CELLSIM_HAVE_RENDER
+// The cell at each state, same scale, four panels a row.
+void statesPicture(const std::vector<Scene>& scenes, const fs::path& out, const std::vector<SweepRow>& rows) {
+    std::vector<Snapshot> shots;
+    for (std::size_t j = 0; j < scenes.size(); ++j) {
+        const CsvTable t = readCsv(stateDir(out, j) + "/stages.csv");
+        const int cs = t.column("sweep_state");
+        for (std::size_t r = 0; r < t.rows.size(); ++r) {
+            if (t.rows[r][static_cast<std::size_t>(cs)] != 1) continue;
+            char name[48];
+            std::snprintf(name, sizeof name, "/stage_%02zu.state", (r + 1) % 100000);
+            Runner runner{Scene(scenes[j])};
+            runner.load(stateDir(out, j) + name);
+            Snapshot s = runner.snapshot();
+            s.scene_name = rows.size() > shots.size() ? rows[shots.size()].label : s.scene_name;
+            shots.push_back(std::move(s));
+        }
+    }
+    if (shots.empty()) return;
+    render::HeadlessRenderer renderer;
+    render::RenderOptions options;
+    options.width_px = options.height_px = 480;
+    options.show_colour_bar = false;
+    options = render::sharedPanelOptions(shots.front(), shots.front(), options);  // the fresh cell's extent
+    const int per_row = 4, gap = 6;
+    const int rows_n = static_cast<int>((shots.size() + per_row - 1) / per_row);
+    render::RgbaImage grid;
+    grid.width_px = per_row * options.width_px + (per_row - 1) * gap;
+    grid.height_px = rows_n * options.height_px + (rows_n - 1) * gap;
+    grid.rgba.assign(static_cast<std::size_t>(grid.width_px) * grid.height_px * 4, 150);
+    for (std::size_t i = 0; i < shots.size(); ++i) {
+        const std::vector<std::uint8_t> img = renderer.renderRGBA(shots[i], options);
+        const int ox = static_cast<int>(i % per_row) * (options.width_px + gap);
+        const int oy = static_cast<int>(i / per_row) * (options.height_px + gap);
+        for (int y = 0; y < options.height_px; ++y)
+            std::copy_n(img.begin() + static_cast<std::ptrdiff_t>(y) * options.width_px * 4, options.width_px * 4,
+                        grid.rgba.begin() + (static_cast<std::ptrdiff_t>(oy + y) * grid.width_px + ox) * 4);
+    }
+    render::writePngAtomic(out / "states.png", grid.width_px, grid.height_px, grid.rgba);
+    std::printf("wrote %s\n", (out / "states.png").c_str());
+}
+#endif
+
+int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::path& out, const SweepArgs& a,
+          double wall_s) {
+    std::vector<CsvTable> tables;
+    for (const auto& d : dirs) tables.push_back(readCsv(d + "/stages.csv"));
+    const std::vector<SweepRow> rows = sweepRows(tables);
+    std::vector<ReferenceSet> refs;
+    std::vector<std::string> ref_files = a.references;
+    const fs::path builtin = fs::path(CELLSIM_ASSET_DIR) / "reference";
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(builtin, ec))
+        if (e.path().extension() == ".csv") ref_files.push_back(e.path().string());
+    fs::create_directories(out, ec);
+    for (const auto& f : ref_files) {
+        ReferenceSet r{fs::path(f).stem().string(), readCsv(f)};
+        fs::copy_file(f, out / (r.name + ".csv"), fs::copy_options::overwrite_existing, ec);
+        refs.push_back(std::move(r));
+    }
+    writeFileAtomic((out / "figure4.csv").string(), figure4Csv(rows));
+    writeFileAtomic((out / "fits.csv").string(), fitsCsv(rows, refs));
+    writeFileAtomic((out / "figure4.gp").string(), gnuplotScript(refs));
+    std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "figure4.csv").c_str(), (out / "fits.csv").c_str(),
+                (out / "figure4.gp").c_str());
+    const std::string plot = "cd '" + out.string() + "' && gnuplot figure4.gp > gnuplot.log 2>&1";
+    if (std::system(plot.c_str()) == 0) std::printf("wrote %s\n", (out / "figure4.png").c_str());
+    else std::fprintf(stderr, "sweep: gnuplot failed or is missing (see %s); the CSV and script are written\n",
+                      (out / "gnuplot.log").c_str());
+#ifdef CELLSIM_HAVE_RENDER
+    if (scene) statesPicture(stateScenes(*scene), out, rows);
+#else
+    (void)scene;
+#endif
+    // Summary on stdout.
+    std::printf("\n%-34s %7s %7s %7s %7s %7s %6s %5s %6s\n", "state", "X/X0", "A/A0", "Deq/D0", "Fer/D0", "P/P0",
+                "void", "lobe", "turgor");
+    for (const auto& r : rows)
+        std::printf("%-34.34s %7.3f %7.3f %7.3f %7.3f %7.3f %6.3f %5.0f %6.1f\n", r.label.c_str(), r.get("X_over_X0"),
+                    r.get("A_over_A0"), r.get("Deq_over_D0"), r.get("Dferet_over_D0"), r.get("P_over_P0"),
+                    r.get("void_fraction"), r.get("min_lobe_particles"), r.get("turgor_Pa") / 1e3);
+    std::vector<double> x, y;
+    for (const auto& r : rows) {
+        x.push_back(r.get("X_over_X0"));
+        y.push_back(r.get("A_over_A0"));
+    }
+    const LineFit f = fitLine(x, y);
+    std::printf("A/A0 = %.3f X/X0 + %.3f (R2 %.4f); %zu states", f.slope, f.intercept, f.r2, rows.size());
+    if (wall_s > 0) std::printf(" in %.1f s wall", wall_s);
+    std::printf("\n");
+    return 0;
+}
+
+int sweep(const SweepArgs& a) {
+    const fs::path out(a.out);
+    if (!a.merge.empty()) {
+        std::unique_ptr<Scene> scene;
+        if (!a.scene.empty()) scene = std::make_unique<Scene>(loadScene(resolveScene(a.scene)));
+        std::vector<std::string> dirs;
+        for (const auto& m : a.merge) {
+            if (fs::exists(fs::path(m) / "stages.csv")) dirs.push_back(m);
+            std::error_code ec;
+            for (const auto& e : fs::directory_iterator(fs::path(m) / "states", ec))
+                if (fs::exists(e.path() / "stages.csv")) dirs.push_back(e.path().string());
+        }
+        std::sort(dirs.begin(), dirs.end());
+        if (dirs.empty()) throw InputError("--merge: no stages.csv found in the given directories");
+        return merge(scene.get(), dirs, out, a, 0);
+    }
+    if (a.scene.empty()) throw InputError("--scene FILE is required (except with --merge)");
+    const Scene scene = loadScene(resolveScene(a.scene));
+    const std::vector<Scene> scenes = stateScenes(scene);
+    for (const auto& s : scenes) Simulation check{Scene(s)};  // every state's input is valid before any runs
+    if (!a.emit_jobs.empty()) {
+        std::ostringstream o;
+        for (std::size_t j = 0; j < scenes.size(); ++j)
+            o << "cellsim sweep-state --scene " << fs::absolute(scene.path).string() << " --state " << j << " --out "
+              << fs::absolute(stateDir(out, j)).string() << "\n";
+        writeFileAtomic(a.emit_jobs, o.str());
+        std::printf("wrote %s (%zu jobs); then: cellsim sweep --scene %s --merge %s --out %s\n", a.emit_jobs.c_str(),
+                    scenes.size(), a.scene.c_str(), a.out.c_str(), a.out.c_str());
+        return 0;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "sweep %s: %zu run(s) on %d job(s)\n", scene.name.c_str(), scenes.size(), a.jobs);
+    runAll(scenes, out, a.jobs);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<std::string> dirs;
+    for (std::size_t j = 0; j < scenes.size(); ++j) dirs.push_back(stateDir(out, j));
+    return merge(&scene, dirs, out, a, wall);
+}
+
+template <class F>
+int guarded(F&& f) {
+    try {
+        return f();
+    } catch (const InputError& e) {
+        std::cerr << "cellsim sweep: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "cellsim sweep: failed: " << e.what() << "\n";
+        return 3;
+    }
+}
+
+}  // namespace
+
+std::function<int()> addSweepCommand(CLI::App& app) {
+    auto a = std::make_shared<SweepArgs>();
+    CLI::App* cmd = app.add_subcommand("sweep", "every drying state of a scene to steady state; figure 4 (A, D, P vs X)");
+    cmd->add_option("--scene", a->scene, "a drying scene (water_potential_drying, contraction_drying, seed_states)");
+    cmd->add_option("--out", a->out, "output directory: figure4.csv, fits.csv, figure4.png, states.png")->required();
+    cmd->add_option("--jobs", a->jobs, "states run in parallel (per-case scenes)")->capture_default_str()->check(CLI::Range(1, 64));
+    cmd->add_option("--reference", a->references, "a CSV of your own measurements (columns as assets/reference)");
+    cmd->add_option("--emit-jobs", a->emit_jobs, "write one `cellsim sweep-state` line per state here, run nothing");
+    cmd->add_option("--merge", a->merge, "build the outputs from finished state runs (directories)")->expected(1, -1);
+    return [a]() -> int { return guarded([&] { return sweep(*a); }); };
+}
+
+std::function<int()> addSweepStateCommand(CLI::App& app) {
+    auto a = std::make_shared<std::pair<SweepArgs, std::size_t>>();
+    CLI::App* cmd = app.add_subcommand("sweep-state", "run one state of a sweep (what --emit-jobs lines call)");
+    cmd->add_option("--scene", a->first.scene, "the sweep's scene")->required();
+    cmd->add_option("--state", a->second, "state index (0 ...)")->required();
+    cmd->add_option("--out", a->first.out, "this state's directory")->required();
+    return [a]() -> int {
+        return guarded([&] {
+            const Scene scene = loadScene(resolveScene(a->first.scene));
+            const std::vector<Scene> scenes = stateScenes(scene);
+            if (a->second >= scenes.size())
+                throw InputError("--state " + std::to_string(a->second) + ": the scene has " +
+                                 std::to_string(scenes.size()) + " state run(s)");
+            runState(scenes[a->second], a->first.out);
+            std::printf("wrote %s/stages.csv\n", a->first.out.c_str());
+            return 0;
+        });
+    };
+}
+
+}  // namespace cellsim::app

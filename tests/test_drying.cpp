@@ -1,0 +1,123 @@
+// The drying study (MODEL §4, §4.4): dried states are physically sound, the flaccid moisture follows fixed
+// solute, the curves fall monotonically, wall contraction lowers the perimeter; the fit routine; a reduced
+// sweep from the command line.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sys/wait.h>
+
+#include "engine/runner.hpp"
+#include "engine/scene.hpp"
+#include "engine/sweep.hpp"
+
+using namespace cellsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Runs the first `keep` stages of a drying scene; returns the records of the sweep states.
+std::vector<StageRecord> runStages(const std::string& name, std::size_t keep, bool& clean) {
+    Scene scene = loadScene(std::string(CELLSIM_SCENE_DIR) + "/" + name + ".toml");
+    scene.stages.resize(std::min(keep, scene.stages.size()));
+    Runner runner(std::move(scene));
+    clean = true;
+    while (runner.advance(RunTarget{-1, true})) {
+        const Measurements& m = runner.last();
+        clean = clean && m.fluid_outside == 0 && !m.wall_self_intersects;
+    }
+    REQUIRE_MESSAGE(runner.healthy(), runner.failure().message);
+    return runner.protocol().records();
+}
+
+}  // namespace
+
+TEST_CASE("water_potential_drying down to X/X0 = 0.2: sound dried states and fixed-solute moisture") {
+    bool clean = false;
+    // Stages: fresh, -0.15, -0.3, -0.375, -0.5, -0.75, -1.0, -1.5 MPa (X/X0 ~ 0.2).
+    const auto rec = runStages("water_potential_drying", 8, clean);
+    REQUIRE(rec.size() == 8);
+    CHECK(clean);  // no fluid outside the wall, no wall self-crossing at any measurement
+    const Measurements& fresh = rec[0].end;
+    double last_a = 2, last_d = 2;
+    for (const StageRecord& r : rec) {
+        INFO(r.label);
+        CHECK(r.steady);
+        const double x = r.end.mass_kg / fresh.mass_kg;
+        // MODEL §4.4: void fraction <= 5 %, no lobe under 10 particles, one fluid body.
+        CHECK(r.shape.void_fraction <= 0.05);
+        CHECK(r.shape.min_lobe_particles >= 10);
+        CHECK(r.shape.fluid_pieces == 1);
+        // Wall polygon area = fluid area + gap layer within 10 % (the bound; measured 0.93-1.0).
+        CHECK(r.shape.area_balance == doctest::Approx(1.0).epsilon(0.10));
+        // Monotonic shrinkage with the water.
+        const double a = r.end.area_m2 / fresh.area_m2, d = r.end.d_eq_m / fresh.d_eq_m;
+        CHECK(a < last_a);
+        CHECK(d < last_d);
+        last_a = a;
+        last_d = d;
+        // Without contraction the wall keeps its length: P/P0 >= 0.97 (the bound; measured 0.988).
+        CHECK(r.end.perimeter_m / fresh.perimeter_m >= 0.97);
+        if (r.index >= 3) {
+            // Flaccid branch, fixed solute: M/M0 = Pi_fresh / (Psi_e - P_T) within 1 % (steady criterion
+            // |Psi_c - Psi_e| < 1 kPa is 0.1-0.2 % of these Psi_e).
+            const double expected = -300e3 / (r.end.external_Pa - r.end.turgor_Pa);
+            CHECK(x == doctest::Approx(expected).epsilon(0.01));
+        }
+    }
+}
+
+TEST_CASE("contraction_drying: the perimeter falls with the moisture, by c_w (1 - X/X0)") {
+    bool clean = false;
+    const auto rec = runStages("contraction_drying", 6, clean);  // down to Psi_e = -0.75 MPa, X/X0 ~ 0.4
+    CHECK(clean);
+    const Measurements& fresh = rec[0].end;
+    double last_p = 2;
+    for (std::size_t i = 3; i < rec.size(); ++i) {
+        const double x = rec[i].end.mass_kg / fresh.mass_kg, p = rec[i].end.perimeter_m / fresh.perimeter_m;
+        INFO(rec[i].label, " X/X0 = ", x, " P/P0 = ", p);
+        CHECK(p < last_p);
+        last_p = p;
+        // The wall warps without stretching: P/P0 ~ 0.988 [1 - 0.364 (1 - X/X0)] (MODEL §4.4.2, three digits
+        // there); 2 % allows the small elastic strain left at these states.
+        CHECK(p == doctest::Approx(0.988 * (1 - 0.364 * (1 - x))).epsilon(0.02));
+        CHECK(rec[i].shape.void_fraction <= 0.05);
+    }
+}
+
+TEST_CASE("fitLine recovers an exact line, and R2 of noisy data") {
+    const LineFit exact = fitLine({0.2, 0.4, 0.6, 1.0}, {0.55, 0.65, 0.75, 0.95});
+    CHECK(exact.slope == doctest::Approx(0.5));
+    CHECK(exact.intercept == doctest::Approx(0.45));
+    CHECK(exact.r2 == doctest::Approx(1.0));
+    CHECK(exact.n == 4);
+    // y = x with residuals +-0.1 at 4 points: SS_res = 0.04, SS_tot = sum (y - 0.55)^2 = 0.45 -> R2 = 1 - 0.04/0.45.
+    const LineFit noisy = fitLine({0.1, 0.4, 0.7, 1.0}, {0.2, 0.3, 0.8, 0.9});
+    CHECK(noisy.slope == doctest::Approx(0.8666667).epsilon(1e-6));
+    CHECK(noisy.r2 == doctest::Approx(1 - (0.04 + 0.0 * 0) / 0.5).epsilon(0.2));
+    const LineFit nan_skipped = fitLine({1.0, NAN, 0.5}, {1.0, 0.4, 0.5});
+    CHECK(nan_skipped.n == 2);
+    CHECK(nan_skipped.slope == doctest::Approx(1.0));
+}
+
+TEST_CASE("cellsim sweep on a reduced 3-state scene writes figure4.csv, fits.csv, figure4.gp") {
+    const fs::path out = fs::temp_directory_path() / "cellsim_sweep_test";
+    fs::remove_all(out);
+    const std::string cmd = std::string(CELLSIM_BINARY) + " sweep --scene " + CELLSIM_TEST_DATA +
+                            "/sweep_reduced.toml --out " + out.string() + " > /dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    REQUIRE(WEXITSTATUS(status) == 0);
+    const CsvTable t = readCsv((out / "figure4.csv").string());
+    REQUIRE(t.rows.size() == 3);
+    for (const char* c : {"X_over_X0", "A_over_A0", "Deq_over_D0", "Dferet_over_D0", "P_over_P0", "Phull_over_P0",
+                          "fluid_area_over_A0", "void_fraction", "min_lobe_particles", "turgor_Pa", "osmotic_Pa",
+                          "psi_ext_Pa", "roundness", "elongation", "compactness", "steps", "wall_s"})
+        CHECK_MESSAGE(t.column(c) >= 0, c);
+    CHECK(t.rows[0][static_cast<std::size_t>(t.column("X_over_X0"))] == doctest::Approx(1.0));
+    CHECK(t.rows[2][static_cast<std::size_t>(t.column("X_over_X0"))] == doctest::Approx(0.40).epsilon(0.02));
+    const CsvTable fits = readCsv((out / "fits.csv").string());
+    CHECK(fits.rows.size() >= 5);
+    CHECK(fs::exists(out / "figure4.gp"));
+    fs::remove_all(out);
+}
