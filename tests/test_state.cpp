@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 #include "engine/input_error.hpp"
 #include "engine/runner.hpp"
@@ -84,4 +85,23 @@ TEST_CASE("damaged or foreign state files are refused with a message naming the 
     Runner other(loadScene(std::string(CELLSIM_SCENE_DIR) + "/hoop_validation.toml"));
     CHECK_THROWS_WITH_AS(other.load(file.string()), doctest::Contains("scene name differs"), InputError);
     fs::remove(file);
+}
+
+TEST_CASE("determinism: the same scene in 1 thread and in 2 concurrent threads gives one state hash") {
+    // The engine keeps no global mutable state: two simulations stepping at once on two threads (as the
+    // sweep's --jobs runs them) end bit-identical to one run alone. Needs the same binary and
+    // -ffp-contract=off (set for every target in CMakeLists.txt), so no fused multiply-add reorders a sum.
+    auto hashAfter = [](double t_s) {
+        Runner r(freshScene());
+        runTo(r, t_s);
+        return r.sim().stateHash();
+    };
+    const std::uint64_t alone = hashAfter(10e-6);
+    std::uint64_t a = 0, b = 0;
+    std::thread ta([&] { a = hashAfter(10e-6); });
+    std::thread tb([&] { b = hashAfter(10e-6); });
+    ta.join();
+    tb.join();
+    CHECK(a == alone);
+    CHECK(b == alone);
 }
