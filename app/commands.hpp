@@ -11,6 +11,7 @@ std::function<int()> addScenesCommand(CLI::App& app);
 std::function<int()> addEffectsCommand(CLI::App& app);
 std::function<int()> addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 std::function<int()> addSweepStateCommand(CLI::App& app);  // cmd_sweep.cpp
+std::function<int()> addBenchCommand(CLI::App& app);       // cmd_bench.cpp
 #ifdef CELLSIM_HAVE_RENDER
 std::function<int()> addRenderCommand(CLI::App& app);   // cmd_render.cpp
 std::function<int()> addFigure3Command(CLI::App& app);  // cmd_render.cpp

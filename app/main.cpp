@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
         a::addEffectsCommand(app),
         a::addSweepCommand(app),
         a::addSweepStateCommand(app),
+        a::addBenchCommand(app),
 #ifdef CELLSIM_HAVE_RENDER
         a::addRenderCommand(app),
         a::addFigure3Command(app),

@@ -1,0 +1,120 @@
+// cellsim bench throughput: the full cell step (every default effect of fresh_cell, neighbour rebuilds
+// included) at several resolutions; particle-steps per second, ns per fluid pair, and the share of each phase.
+// Timings are printed and written, never asserted (they depend on the machine and its load).
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "app/scene_paths.hpp"
+#include "engine/input_error.hpp"
+#include "engine/output/atomic_file.hpp"
+#include "engine/scene.hpp"
+#include "engine/simulation.hpp"
+
+namespace cellsim::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// fresh_cell at N_f fluid particles; the wall and the contact scale with the fluid spacing as in
+// assets/scenes/hard/fine.toml (N_w = 100 sqrt(N_f/500); r0, r_c, f0 in proportion), dt at 90 % of the limit.
+Scene sceneAt(int n_fluid) {
+    Scene s = loadScene(resolveScene("fresh_cell"));
+    const double scale = std::sqrt(n_fluid / 500.0);
+    auto set = [&](const std::string& a) { applyOverride(s, a); };
+    set("geometry.fluid_particles=" + std::to_string(n_fluid));
+    set("geometry.wall_beads=" + std::to_string(static_cast<int>(std::lround(100 * scale))));
+    set("wall_fluid_contact.zero_force_distance_m=" + std::to_string(3e-6 / scale));
+    set("wall_fluid_contact.cutoff_m=" + std::to_string(6e-6 / scale));
+    set("wall_fluid_contact.strength_N=" + std::to_string(6e-5 / scale));
+    set("numerics.dt_mode=follow_limit");
+    set("numerics.dt_safety=0.9");
+    return s;
+}
+
+struct Result {
+    int n_fluid = 0;
+    std::uint64_t steps = 0;
+    double wall_s = 0, pairs = 0;
+    std::array<double, kPhaseCount> phase_s{};
+};
+
+Result measure(int n_fluid, std::uint64_t steps) {
+    Simulation sim(sceneAt(n_fluid));
+    sim.run(200);  // past the first neighbour build and the start transient of the lists
+    const auto phases0 = sim.phaseSeconds();
+    double pairs = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::uint64_t i = 0; i < steps; ++i) {
+        sim.step();
+        pairs += static_cast<double>(sim.world().fluid_pairs.count);
+    }
+    Result r;
+    r.n_fluid = static_cast<int>(sim.world().fluid.size());
+    r.steps = steps;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.pairs = pairs / static_cast<double>(steps);
+    for (int p = 0; p < kPhaseCount; ++p) r.phase_s[p] = sim.phaseSeconds()[p] - phases0[p];
+    return r;
+}
+
+int throughput(bool quick, const std::string& out) {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out)) throw InputError("--out " + out + ": cannot create directory");
+    std::ostringstream csv;
+    csv << "n_fluid,threads,particle_steps_per_s,ns_per_pair,steps,wall_s,fluid_pairs";
+    for (int p = 0; p < kPhaseCount; ++p) csv << ",share_" << phaseName(static_cast<Phase>(p));
+    csv << '\n';
+    std::printf("%8s %8s %14s %12s %8s  phase shares (predict neighbours density forces integrate transport)\n",
+                "n_fluid", "threads", "part-steps/s", "ns/pair", "steps");
+    const std::vector<std::pair<int, std::uint64_t>> runs =
+        quick ? std::vector<std::pair<int, std::uint64_t>>{{500, 1000}, {2000, 200}}
+              : std::vector<std::pair<int, std::uint64_t>>{{500, 5000}, {2000, 1500}, {8000, 400}};
+    for (const auto& [n, steps] : runs) {
+        const Result r = measure(n, steps);
+        const double pps = r.n_fluid * static_cast<double>(r.steps) / r.wall_s;
+        const double ns_pair = r.wall_s / (static_cast<double>(r.steps) * r.pairs) * 1e9;
+        double total = 0;
+        for (double s : r.phase_s) total += s;
+        csv << r.n_fluid << ",1," << pps << ',' << ns_pair << ',' << r.steps << ',' << r.wall_s << ',' << r.pairs;
+        std::printf("%8d %8d %14.4g %12.3g %8llu  ", r.n_fluid, 1, pps, ns_pair, static_cast<unsigned long long>(r.steps));
+        for (double s : r.phase_s) {
+            csv << ',' << s / total;
+            std::printf(" %5.1f%%", 100 * s / total);
+        }
+        csv << '\n';
+        std::printf("\n");
+    }
+    writeFileAtomic((fs::path(out) / "throughput.csv").string(), csv.str());
+    std::printf("wrote %s\n", (fs::path(out) / "throughput.csv").c_str());
+    return 0;
+}
+
+}  // namespace
+
+std::function<int()> addBenchCommand(CLI::App& app) {
+    CLI::App* bench = app.add_subcommand("bench", "benchmarks: throughput (cost of a step)");
+    bench->require_subcommand(1);
+    auto quick = std::make_shared<bool>(false);
+    auto out = std::make_shared<std::string>();
+    CLI::App* tp = bench->add_subcommand("throughput", "full cell step at N_f = 500, 2000, 8000: particle-steps per second");
+    tp->add_flag("--quick", *quick, "two short points (CI)");
+    tp->add_option("--out", *out, "output directory (throughput.csv)")->required();
+    return [quick, out]() -> int {
+        try {
+            return throughput(*quick, *out);
+        } catch (const InputError& e) {
+            std::cerr << "cellsim bench: error: " << e.what() << "\n";
+            return 2;
+        }
+    };
+}
+
+}  // namespace cellsim::app
