@@ -13,6 +13,8 @@ std::function<int()> addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 std::function<int()> addSweepStateCommand(CLI::App& app);  // cmd_sweep.cpp
 std::function<int()> addBenchCommand(CLI::App& app);       // cmd_bench.cpp
 #ifdef CELLSIM_HAVE_RENDER
+// `cellsim` with no arguments and no display (main_job.cpp): the default scene to ./cellsim-out/.
+int runMainJob(const std::string& scene_name, const std::string& out_dir);
 std::function<int()> addRenderCommand(CLI::App& app);   // cmd_render.cpp
 std::function<int()> addFigure3Command(CLI::App& app);  // cmd_render.cpp
 #endif

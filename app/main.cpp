@@ -37,10 +37,13 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < all.size() && i < actions.size(); ++i)
             if (all[i] == chosen.front()) return actions[i]();
     }
-#ifdef CELLSIM_HAVE_GUI
-    // No subcommand: open the classroom window on the default scene when there is a display.
-    if (chosen.empty() && a::displayAvailable()) return gui();
-#endif
+#ifdef CELLSIM_HAVE_RENDER
+    // No subcommand and no display: say so in one line and do the headless main job instead.
+    std::cerr << "cellsim: no display found; running the headless main job (drying_cell -> ./cellsim-out/); "
+                 "`cellsim --help` lists the commands\n";
+    return a::runMainJob("drying_cell", "cellsim-out");
+#else
     std::cout << app.help();
     return 0;
+#endif
 }
