@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#ifdef CELLSIM_HAVE_GUI
+#include "app/gui/gui_command.hpp"
+#endif
 
 int main(int argc, char** argv) {
     CLI::App app{"cellsim: a plant cell (apple parenchyma) shrinking as it dries, particle by particle.\n"
@@ -25,6 +28,10 @@ int main(int argc, char** argv) {
         a::addFigure3Command(app),
 #endif
     };
+#ifdef CELLSIM_HAVE_GUI
+    const std::function<int()> gui = a::addGuiCommand(app);  // registered last: its action is last too
+    actions.push_back(gui);
+#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -37,6 +44,10 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < all.size() && i < actions.size(); ++i)
             if (all[i] == chosen.front()) return actions[i]();
     }
+#ifdef CELLSIM_HAVE_GUI
+    // No subcommand: open the classroom window on the default scene when there is a display.
+    if (chosen.empty() && a::displayAvailable()) return gui();
+#endif
 #ifdef CELLSIM_HAVE_RENDER
     // No subcommand and no display: say so in one line and do the headless main job instead.
     std::cerr << "cellsim: no display found; running the headless main job (drying_cell -> ./cellsim-out/); "

@@ -93,7 +93,7 @@ void NeighbourSearch::rebuild(World& world) {
     const double contact_cut = std::max(world.request.contact_cutoff_m, fluid_cut);
     if (world.request.fluid_pairs || world.request.contact_pairs) {
         // One grid of fluid particles serves both searches; cell size = the larger cutoff plus skin.
-        const double cell = std::max(world.request.fluid_pairs ? fluid_cut : 0.0,
+        double cell = std::max(world.request.fluid_pairs ? fluid_cut : 0.0,
                                      world.request.contact_pairs ? contact_cut : 0.0) + skin_m_;
         const auto& f = world.fluid;
         double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
@@ -103,6 +103,12 @@ void NeighbourSearch::rebuild(World& world) {
             ymin = *std::min_element(f.y.begin(), f.y.end());
             ymax = *std::max_element(f.y.begin(), f.y.end());
         }
+        // Bound the grid to a few cells per particle: a cell larger than the cutoff loses no pair, and a fluid
+        // spread thin (or an h that has shrunk a hundredfold with extreme drying) must not ask for gigabytes.
+        const double max_cells = 4.0 * static_cast<double>(f.size()) + 1024.0;
+        const double span_x = xmax - xmin, span_y = ymax - ymin;
+        if ((span_x / cell + 1) * (span_y / cell + 1) > max_cells)
+            cell = std::max(cell, std::sqrt(span_x * span_y / max_cells) + std::max(span_x, span_y) / max_cells);
         cell_m_ = cell;
         grid_x0_ = xmin;
         grid_y0_ = ymin;

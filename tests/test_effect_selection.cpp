@@ -31,7 +31,7 @@ void checkOnlyListedEffectsRun(const std::string& scene_name, std::uint64_t step
 
 }  // namespace
 
-TEST_CASE("wall_only: only the wall effects are constructed and called; no fluid lists are allocated") {
+TEST_CASE("wall_only: only the wall effects are constructed and called, no fluid lists are allocated") {
     checkOnlyListedEffectsRun("wall_only", 200);
     Simulation sim(loadScene(std::string(CELLSIM_SCENE_DIR) + "/wall_only.toml"));
     sim.run(10);

@@ -301,7 +301,7 @@ TEST_CASE("osmotic_transport: dM = rho_w Lp A_w (Psi_e - P_T - Pi) dt, spread un
     resizeWall(w, 4);
     w.wall.x = {0, side, side, 0};
     w.wall.y = {0, 0, side, side};
-    resizeFluid(w, 2, 1e-12, 1000);
+    resizeFluid(w, 2, 1e-10, 1000);  // dM/M = 1e-4 per step: below the 1e-3 cap (checked below)
     w.fluid.pressure = {100e3, 200e3};
     w.fluid.near_wall = {0, 1};  // only particle 0 is interior: P_T = 100 kPa (MODEL §3.4, §0.4 P1)
     CHECK(interiorTurgor(w) == doctest::Approx(100e3));
@@ -310,7 +310,16 @@ TEST_CASE("osmotic_transport: dM = rho_w Lp A_w (Psi_e - P_T - Pi) dt, spread un
     e->run(Phase::Transport, w);
     const double dm = 1000 * 5e-6 * (1e-4 * 4 * side) * (0 - 100e3 + 300e3) * 5e-9;
     CHECK(w.integrated_flux_kg == doctest::Approx(dm).epsilon(1e-12));
-    const double s = 1 + dm / 2e-12;
-    CHECK(w.fluid.mass[0] == doctest::Approx(1e-12 * s).epsilon(1e-14));
+    const double s = 1 + dm / 2e-10;
+    CHECK(w.fluid.mass[0] == doctest::Approx(1e-10 * s).epsilon(1e-14));
     CHECK(w.fluid.rho[1] == doctest::Approx(1000 * s).epsilon(1e-14));
+
+    // With a hundredth of the mass the same drive would change it by 1 % in one step: capped at 0.1 %
+    // (MODEL §3.2 c), and the water balance counts what was applied.
+    World small = w;
+    small.fluid.mass = {1e-12, 1e-12};
+    small.integrated_flux_kg = 0;
+    e->run(Phase::Transport, small);
+    CHECK(small.integrated_flux_kg == doctest::Approx(1e-3 * 2e-12).epsilon(1e-12));
+    CHECK(small.fluid.mass[0] == doctest::Approx(1e-12 * 1.001).epsilon(1e-14));
 }

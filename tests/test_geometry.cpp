@@ -38,7 +38,7 @@ TEST_CASE("ellipse polygon: fitted axes equal the semi-axes times 2") {
     CHECK(feretDiameter(p) == doctest::Approx(6.0).epsilon(1e-9));
 }
 
-TEST_CASE("warped star: hull perimeter below polygon perimeter; bow-tie self-intersects") {
+TEST_CASE("warped star: hull perimeter below polygon perimeter, bow-tie self-intersects") {
     std::vector<double> x, y;
     for (int i = 0; i < 10; ++i) {
         const double t = 2 * std::numbers::pi * i / 10, r = (i % 2) ? 0.5 : 1.0;

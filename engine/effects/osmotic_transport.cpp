@@ -22,6 +22,7 @@ public:
         pi_ref_Pa_ = params_.real("osmotic_potential_Pa");
         psi_e_Pa_ = params_.real("external_potential_Pa");
         clip_Pa_ = params_.real("max_potential_difference_Pa");
+        max_step_fraction_ = params_.real("max_mass_change_per_step");
         const bool vant_hoff = params_.choice("osmotic_law") == "van_t_hoff";
         if (vant_hoff && !vant_hoff_) {
             const double given = params_.real("reference_mass_kg");
@@ -43,7 +44,12 @@ public:
         world.water_potential_gap_Pa = gap;
         if (clip_Pa_ > 0) gap = std::clamp(gap, -clip_Pa_, clip_Pa_);
         const double area_m2 = world.height_m * wallLength(world.wall);
-        const double flux_kg_s = world.rest_density_kg_m3 * lp_ * area_m2 * gap;
+        double flux_kg_s = world.rest_density_kg_m3 * lp_ * area_m2 * gap;
+        // MODEL §3.2 (c): the mass changed per step stays below a small fraction of the mass. The seed's runs
+        // change it by ~1e-5 per step; an absurd drive (Psi_e = -100 MPa, dry air) would remove 7 % per step and
+        // tear the fluid apart, so the explicit update is capped there (the water balance counts what is applied).
+        const double cap_kg_s = max_step_fraction_ * m / world.dt_s;
+        flux_kg_s = std::clamp(flux_kg_s, -cap_kg_s, cap_kg_s);
         const double dm = flux_kg_s * world.dt_s;
         const double s = 1.0 + dm / m;
         for (std::size_t a = 0; a < f.size(); ++a) {
@@ -83,7 +89,7 @@ private:
     }
     double osmoticPotential(double m) const { return vant_hoff_ && m > 0 ? pi_ref_Pa_ * m_ref_kg_ / m : pi_ref_Pa_; }
 
-    double lp_ = 0, pi_ref_Pa_ = 0, psi_e_Pa_ = 0, clip_Pa_ = 0, m_ref_kg_ = 0;
+    double lp_ = 0, pi_ref_Pa_ = 0, psi_e_Pa_ = 0, clip_Pa_ = 0, m_ref_kg_ = 0, max_step_fraction_ = 1e-3;
     bool vant_hoff_ = false;
 };
 
@@ -101,6 +107,8 @@ const std::vector<ParamSpec>& specs() {
                   "M_ref of the van 't Hoff law; 0 = the fluid mass when the law is switched on"),
         realParam("max_potential_difference_Pa", "Pa", 0.0, 0.0, 1e8,
                   "clip |Psi_e - Psi_c| in the flux law (MODEL §0.4 P8: optional, 50 kPa); 0 = no clip"),
+        realParam("max_mass_change_per_step", "1", 1e-3, 1e-9, 0.1,
+                  "cap on |dM|/M in one step (MODEL §3.2 c: 0.1 %); the seed's runs stay near 1e-5"),
     };
     return s;
 }
