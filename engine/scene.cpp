@@ -105,6 +105,20 @@ public:
         }
     }
 
+    // The parameter changes of a [stage.TABLE] or [state.TABLE] sub-table, validated against TABLE's specs.
+    void changes(const toml::table& t, const ParamSet& set, const std::string& table, const std::string& where,
+                 const char* kind, std::vector<ParamChange>& out) const {
+        for (auto&& [pk, pv] : t) {
+            const std::string pkey(pk.str());
+            const int i = set.indexOf(pkey);
+            if (i < 0)
+                fail(pk.source(), where + ": unknown key '" + pkey + "' in [" + kind + "." + table +
+                                      "]; valid keys: " + validKeys(set.specs()));
+            const ParamSpec& spec = set.specs()[static_cast<std::size_t>(i)];
+            out.push_back({table, pkey, value(spec, pv, where + " [" + table + "] key '" + pkey + "'")});
+        }
+    }
+
     Stage stage(const toml::table& t, const Scene& scene, std::size_t index) const {
         Stage st;
         st.label = "stage " + std::to_string(index + 1);
@@ -130,16 +144,7 @@ public:
                 if (!scene.hasEffect(key))
                     fail(k.source(), where + ": table '" + key + "' is not an effect of this scene; effects listed: " +
                                          listEffects(scene));
-                const ParamSet& set = scene.table(key);
-                for (auto&& [pk, pv] : *v.as_table()) {
-                    const std::string pkey(pk.str());
-                    const int i = set.indexOf(pkey);
-                    if (i < 0)
-                        fail(pk.source(), where + ": unknown key '" + pkey + "' in [stage." + key +
-                                              "]; valid keys: " + validKeys(set.specs()));
-                    const ParamSpec& spec = set.specs()[static_cast<std::size_t>(i)];
-                    st.changes.push_back({key, pkey, value(spec, pv, where + " [" + key + "] key '" + pkey + "'")});
-                }
+                changes(*v.as_table(), scene.table(key), key, where, "stage", st.changes);
             } else {
                 fail(k.source(), where + ": unknown key '" + key +
                                      "'; valid keys: label, until, duration_s, ramp_s, fresh_reference, state, "
@@ -161,16 +166,7 @@ public:
             } else if (key == "fresh_reference") {
                 st.fresh_reference = value(boolParam(key, false, ""), v, where + " key 'fresh_reference'") != 0;
             } else if (v.is_table() && scene.tables.count(key)) {
-                const ParamSet& set = scene.table(key);
-                for (auto&& [pk, pv] : *v.as_table()) {
-                    const std::string pkey(pk.str());
-                    const int i = set.indexOf(pkey);
-                    if (i < 0)
-                        fail(pk.source(), where + ": unknown key '" + pkey + "' in [state." + key +
-                                              "]; valid keys: " + validKeys(set.specs()));
-                    const ParamSpec& spec = set.specs()[static_cast<std::size_t>(i)];
-                    st.changes.push_back({key, pkey, value(spec, pv, where + " [" + key + "] key '" + pkey + "'")});
-                }
+                changes(*v.as_table(), scene.table(key), key, where, "state", st.changes);
             } else {
                 fail(k.source(), where + ": unknown key '" + key +
                                      "'; valid keys: label, fresh_reference, or a table of the scene (geometry, an "

@@ -23,16 +23,7 @@ public:
     bool atEnd() const { return pos_ == bytes_.size(); }
 
     template <class T>
-    void io(T& v) requires std::is_arithmetic_v<T> {
-        if (saving_) {
-            const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-            bytes_.insert(bytes_.end(), p, p + sizeof(T));
-        } else {
-            need(sizeof(T));
-            std::memcpy(&v, bytes_.data() + pos_, sizeof(T));
-            pos_ += sizeof(T);
-        }
-    }
+    void io(T& v) requires std::is_arithmetic_v<T> { ioPod(v); }
     template <class T>
     void io(std::vector<T>& v) requires std::is_arithmetic_v<T> {
         std::uint64_t n = v.size();
