@@ -28,11 +28,18 @@ Scene sceneAt(int n_fluid) {
     Scene s = loadScene(resolveScene("fresh_cell"));
     const double scale = std::sqrt(n_fluid / 500.0);
     auto set = [&](const std::string& a) { applyOverride(s, a); };
+    // Full precision: std::to_string keeps 6 decimals, which rounds 1.5e-6 m to 2e-6 m.
+    auto num = [](double v) {
+        std::ostringstream o;
+        o.precision(17);
+        o << v;
+        return o.str();
+    };
     set("geometry.fluid_particles=" + std::to_string(n_fluid));
     set("geometry.wall_beads=" + std::to_string(static_cast<int>(std::lround(100 * scale))));
-    set("wall_fluid_contact.zero_force_distance_m=" + std::to_string(3e-6 / scale));
-    set("wall_fluid_contact.cutoff_m=" + std::to_string(6e-6 / scale));
-    set("wall_fluid_contact.strength_N=" + std::to_string(6e-5 / scale));
+    set("wall_fluid_contact.zero_force_distance_m=" + num(3e-6 / scale));
+    set("wall_fluid_contact.cutoff_m=" + num(6e-6 / scale));
+    set("wall_fluid_contact.strength_N=" + num(6e-5 / scale));
     set("numerics.dt_mode=follow_limit");
     set("numerics.dt_safety=0.9");
     return s;
@@ -100,14 +107,16 @@ int throughput(bool quick, const std::string& out) {
 }  // namespace
 
 std::function<int()> addBenchCommand(CLI::App& app) {
-    CLI::App* bench = app.add_subcommand("bench", "benchmarks: throughput (cost of a step)");
+    CLI::App* bench = app.add_subcommand("bench", "benchmarks: throughput (cost of a step), accuracy (against cost)");
     bench->require_subcommand(1);
+    const std::function<int()> accuracy = addBenchAccuracyCommand(*bench);
     auto quick = std::make_shared<bool>(false);
     auto out = std::make_shared<std::string>();
     CLI::App* tp = bench->add_subcommand("throughput", "full cell step at N_f = 500, 2000, 8000: particle-steps per second");
     tp->add_flag("--quick", *quick, "two short points (CI)");
     tp->add_option("--out", *out, "output directory (throughput.csv)")->required();
-    return [quick, out]() -> int {
+    return [tp, quick, out, accuracy]() -> int {
+        if (!tp->parsed()) return accuracy();
         try {
             return throughput(*quick, *out);
         } catch (const InputError& e) {

@@ -24,6 +24,7 @@ const std::vector<EffectInfo>& effectRegistry() {
         effects::wallBendingInfo(),       effects::wallWallRepulsionInfo(), effects::settlingDampingInfo(),
         effects::leapfrogInfo(),          effects::xsphInfo(),           effects::osmoticTransportInfo(),
         effects::smoothingRescaleInfo(),  effects::wallContractionInfo(),
+        effects::shepardDensityInfo(),
     };
     return table;
 }

@@ -23,6 +23,7 @@ add_dependencies(hard_tests cellsim)
 doctest_discover_tests(hard_tests PROPERTIES LABELS hard)
 
 add_subdirectory(output)
+add_subdirectory(accuracy)
 if(CELLSIM_WITH_GL)
   add_subdirectory(render)
   # The picture commands end to end (needs the renderer in the binary).

@@ -18,5 +18,6 @@ EffectInfo xsphInfo();                // xsph.cpp                 MODEL §2.10, 
 EffectInfo osmoticTransportInfo();    // osmotic_transport.cpp    MODEL §3, §0.4 P1
 EffectInfo smoothingRescaleInfo();    // smoothing_rescale.cpp    MODEL §4.4.1 step 5, §4.4.2
 EffectInfo wallContractionInfo();     // wall_contraction.cpp     MODEL §4.3, §4.4.2
+EffectInfo shepardDensityInfo();      // shepard_density.cpp      MODEL §2.7 option 2, §4.4.2
 
 }  // namespace cellsim::effects
