@@ -15,6 +15,7 @@
 #include "engine/input_error.hpp"
 #include "engine/output/atomic_file.hpp"
 #include "engine/output/vtk_writer.hpp"
+#include "engine/presets.hpp"
 #include "engine/runner.hpp"
 #include "render/headless_renderer.hpp"
 #include "render/png_writer.hpp"
@@ -27,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderArgs {
-    std::string scene, out, size = "1024x1024", field = "pressure";
+    std::string scene, out, size = "1024x1024", field = "pressure", preset;
     double until_s = -1, every_s = 1e-6, vtk_every_s = 0;
     bool steady = false;
     std::vector<std::string> params;
@@ -35,7 +36,10 @@ struct RenderArgs {
 
 int renderScene(const RenderArgs& a) {
     Scene scene = loadScene(resolveScene(a.scene));
+    if (!a.preset.empty()) applyPreset(scene, a.preset);
     for (const auto& p : a.params) applyOverride(scene, p);
+    if (!scene.preset.empty())
+        std::fprintf(stderr, "preset %s: %s\n", scene.preset.c_str(), presetExpectation(requirePreset(scene.preset)).c_str());
     render::RenderOptions options;
     parseSize(a.size, options.width_px, options.height_px);
     options.field = fieldFromName(a.field);
@@ -175,6 +179,7 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--every", a->every_s, "simulated time between frames [s]")->capture_default_str()->check(CLI::PositiveNumber);
     cmd->add_option("--size", a->size, "frame size WIDTHxHEIGHT [px]")->capture_default_str();
     cmd->add_option("--field", a->field, "particle colour: pressure, density, speed, mass")->capture_default_str();
+    cmd->add_option("--preset", a->preset, "accuracy preset: classroom, balanced or publication (docs/accuracy.md)");
     cmd->add_option("--param", a->params, "override a parameter: table.key=value (repeatable)");
     cmd->add_option("--vtk-every", a->vtk_every_s, "also write VTK files (ParaView) this often [s]")->check(CLI::PositiveNumber);
     cmd->add_option("--out", a->out, "output directory (frame_000000.png ..., manifest.csv)")->required();

@@ -13,6 +13,7 @@
 #include "engine/input_error.hpp"
 #include "engine/output/run_outputs.hpp"
 #include "engine/output/vtk_writer.hpp"
+#include "engine/presets.hpp"
 #include "engine/protocol.hpp"
 #include "engine/runner.hpp"
 #include "engine/state_file.hpp"
@@ -24,7 +25,7 @@ namespace cellsim::app {
 namespace {
 
 struct RunArgs {
-    std::string scene, out, save_state, load_state;
+    std::string scene, out, save_state, load_state, preset;
     double until_s = -1, vtk_every_s = 0;
     bool steady = false;
     bool allow_unstable_dt = false;
@@ -35,7 +36,13 @@ int runScene(const RunArgs& a) {
     namespace fs = std::filesystem;
     const auto wall_start = std::chrono::steady_clock::now();
     Scene scene = loadScene(resolveScene(a.scene));
+    if (!a.preset.empty()) applyPreset(scene, a.preset);
     for (const auto& p : a.params) applyOverride(scene, p);
+    if (!scene.preset.empty())
+        std::fprintf(stderr, "preset %s: %s\n", scene.preset.c_str(), presetExpectation(requirePreset(scene.preset)).c_str());
+    if (!scene.preset.empty() && !a.params.empty())
+        std::fprintf(stderr, "preset %s: the --param changes were applied over it; its measured numbers may not hold\n",
+                     scene.preset.c_str());
     Runner runner(std::move(scene), SimulationOptions{a.allow_unstable_dt});
     if (!a.load_state.empty()) runner.load(a.load_state);
     Simulation& sim = runner.sim();
@@ -139,6 +146,8 @@ std::function<int()> addRunCommand(CLI::App& app) {
                       ->check(CLI::PositiveNumber);
     auto* steady = cmd->add_flag("--steady", args->steady, "run the whole protocol, each stage to its end (steady state)");
     until->excludes(steady);
+    cmd->add_option("--preset", args->preset,
+                    "accuracy preset: classroom, balanced or publication (docs/accuracy.md); --param wins over it");
     cmd->add_option("--param", args->params, "override a parameter: table.key=value (repeatable)");
     cmd->add_option("--out", args->out, "output directory (created)")->required();
     cmd->add_option("--vtk-every", args->vtk_every_s, "also write VTK files for ParaView this often [s]")

@@ -1,5 +1,6 @@
 #include "engine/presets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -113,6 +114,27 @@ void applyPreset(Scene& scene, const Preset& preset) {
     const std::vector<std::string> overrides = presetOverrides(scene, preset);  // from the scene as it was
     if (!preset.density_effect.empty()) useDensityEffect(scene, preset.density_effect);
     for (const std::string& o : overrides) applyOverride(scene, o);
+    scene.preset = preset.name;
+}
+
+double worstErrorPct(const Preset& p) {
+    const PresetAccuracy& e = p.expected;
+    return std::max({e.turgor_pct, e.young_laplace_pct, e.hoop_strain_pct, e.dried_moisture_pct, e.dried_area_pct});
+}
+
+std::string presetExpectation(const Preset& p) {
+    const PresetAccuracy& e = p.expected;
+    std::ostringstream o;
+    o.setf(std::ios::fixed);
+    o.precision(2);
+    o << "expected error <= " << worstErrorPct(p) << " % (turgor " << e.turgor_pct << " %, Young-Laplace "
+      << e.young_laplace_pct << " %, hoop strain " << e.hoop_strain_pct << " %, dried X/X0 " << e.dried_moisture_pct
+      << " %, dried A/A0 " << e.dried_area_pct << " %); cost ";
+    o.precision(3);
+    o << p.cost.wall_s_per_sim_us << " s per simulated us, ";
+    o.precision(2);
+    o << p.cost.wall_s_to_steady << " s to the fresh steady state on one core (measured, docs/accuracy.md)";
+    return o.str();
 }
 
 void applyPreset(Scene& scene, const std::string& name) { applyPreset(scene, requirePreset(name)); }

@@ -55,7 +55,14 @@ void useDensityEffect(Scene& scene, const std::string& name);
 // The complete list of "table.key=value" a preset applies to this scene (resolution first).
 std::vector<std::string> presetOverrides(const Scene& scene, const Preset& preset);
 
-// Apply: the density effect, then applyOverride for each of presetOverrides(). Throws InputError.
+// The largest of the preset's expected errors [%] (the y axis of docs/img/pareto.png).
+double worstErrorPct(const Preset& preset);
+// One line for a user: "expected error <= 1.59 % (turgor ..., ...); cost ... s per simulated us, ... s to the
+// fresh steady state (measured, docs/accuracy.md)".
+std::string presetExpectation(const Preset& preset);
+
+// Apply: the density effect, then applyOverride for each of presetOverrides(); records the name in
+// scene.preset. Throws InputError.
 void applyPreset(Scene& scene, const Preset& preset);
 void applyPreset(Scene& scene, const std::string& name);
 

@@ -9,6 +9,7 @@
 
 #include "engine/effect.hpp"
 #include "engine/input_error.hpp"
+#include "engine/presets.hpp"
 
 namespace cellsim {
 
@@ -207,7 +208,8 @@ public:
 
         for (auto&& [k, v] : root) {
             const std::string key(k.str());
-            if (key == "name" || key == "category" || key == "description" || key == "effects") continue;
+            if (key == "name" || key == "category" || key == "description" || key == "effects" || key == "preset")
+                continue;
             if (key == "stage" || key == "state") {
                 if (!v.is_array_of_tables()) fail(v.source(), "key '" + key + "': expected [[" + key + "]] tables");
                 continue;  // after all tables are read
@@ -232,10 +234,25 @@ public:
             std::size_t i = 0;
             for (const toml::node& n : *st->as_array()) scene.states.push_back(sweepState(*n.as_table(), scene, i++));
         }
+        applyNamedPreset(root, scene);
         return scene;
     }
 
 private:
+    // preset = "classroom": the accuracy preset, applied over the tables above (it rescales from the scene's
+    // own resolution, docs/accuracy.md); --param overrides given later win over it.
+    void applyNamedPreset(const toml::table& root, Scene& scene) const {
+        const toml::node* n = root.get("preset");
+        if (!n) return;
+        const std::string name = requireString(root, "preset", false);
+        if (!findPreset(name)) fail(n->source(), "key 'preset': unknown accuracy preset \"" + name + "\"; valid: " + presetNames());
+        try {
+            applyPreset(scene, name);
+        } catch (const InputError& e) {
+            fail(n->source(), "key 'preset': " + std::string(e.what()));
+        }
+    }
+
     std::string source_;
 };
 

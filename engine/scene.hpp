@@ -36,6 +36,7 @@ struct SweepState {
 struct Scene {
     std::string path;         // file it came from ("" for built in)
     std::string name, category, description;
+    std::string preset;       // the accuracy preset applied (engine/presets.hpp), "" = the file's own settings
     std::vector<std::string> effects;
     std::map<std::string, ParamSet> tables;  // core tables and one per listed effect
     std::vector<Stage> stages;

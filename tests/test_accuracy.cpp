@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <sys/wait.h>
 
@@ -291,4 +293,71 @@ TEST_CASE("cellsim bench accuracy --quick: a CSV with the expected columns and t
     CHECK(std::isfinite(at(0, "err_area_vs_finest_pct")));
     CHECK(std::isnan(at(1, "err_area_vs_finest_pct")));
     CHECK(fs::exists(out / "pareto.gp"));
+}
+
+namespace {
+std::string readText(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+}  // namespace
+
+TEST_CASE("a scene file's preset key applies the preset as applyPreset does, an unknown one names line and choices") {
+    const std::string path = CELLSIM_SCENE_DIR "/fresh_cell.toml";
+    const std::string text = readText(path);
+    // A top-level TOML key must precede the first [table], hence at the top.
+    const Scene keyed = parseScene("preset = \"classroom\"\n" + text, "keyed.toml");
+    Scene applied = loadScene(path);
+    CHECK(applied.preset.empty());
+    applyPreset(applied, "classroom");
+    CHECK(keyed.preset == "classroom");
+    CHECK(applied.preset == "classroom");
+    for (const auto& [table, key] : std::vector<std::pair<std::string, std::string>>{
+             {"geometry", "fluid_particles"}, {"geometry", "wall_beads"}, {"numerics", "dt_safety"},
+             {"numerics", "dt_mode"}, {"wall_fluid_contact", "zero_force_distance_m"}, {"wall_fluid_contact", "strength_N"}}) {
+        CAPTURE(table + "." + key);
+        CHECK(keyed.table(table).real(key) == applied.table(table).real(key));
+    }
+    CHECK(keyed.table("geometry").integer("fluid_particles") == 250);
+    try {
+        parseScene("\n\npreset = \"fast\"\n" + text, "bad.toml");
+        FAIL("expected InputError");
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        CHECK(m.find("bad.toml:3:") != std::string::npos);  // file and line of the key
+        CHECK(m.find("\"fast\"") != std::string::npos);
+        for (const char* n : {"classroom", "balanced", "publication"}) CHECK(m.find(n) != std::string::npos);
+    }
+}
+
+TEST_CASE("worstErrorPct is the largest of a preset's five measured errors") {
+    for (const Preset& p : presets()) {
+        CAPTURE(p.name);
+        const PresetAccuracy& e = p.expected;
+        double largest = 0;
+        for (double v : {e.turgor_pct, e.young_laplace_pct, e.hoop_strain_pct, e.dried_moisture_pct, e.dried_area_pct})
+            if (v > largest) largest = v;
+        CHECK(worstErrorPct(p) == largest);
+        CHECK(presetExpectation(p).find("expected error <=") != std::string::npos);
+    }
+}
+
+TEST_CASE("cellsim run --preset prints the expected error, records the preset, and refuses an unknown name") {
+    namespace fs = std::filesystem;
+    const fs::path out = fs::path(CELLSIM_TEST_OUTPUT_DIR) / "run_preset";
+    fs::remove_all(out);
+    const fs::path log = out.string() + ".log";
+    REQUIRE(runCli("run --scene fresh_cell --preset classroom --until 1e-7 --out " + out.string() + " 2> " +
+                   log.string() + " > /dev/null") == 0);
+    const std::string printed = readText(log);
+    CHECK(printed.find("preset classroom: " + presetExpectation(requirePreset("classroom"))) != std::string::npos);
+    CHECK(printed.find("256 fluid particles, 71 wall beads") != std::string::npos);  // the preset's resolution ran
+    CHECK(readText(out / "summary.json").find("\"preset\": \"classroom\"") != std::string::npos);
+
+    const fs::path bad = fs::path(CELLSIM_TEST_OUTPUT_DIR) / "run_preset_bad";
+    fs::remove_all(bad);
+    CHECK(runCli("run --scene fresh_cell --preset fast --until 1e-7 --out " + bad.string() + " 2> /dev/null") == 2);
+    CHECK(!fs::exists(bad));  // bad input writes nothing
 }

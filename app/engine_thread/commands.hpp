@@ -29,10 +29,13 @@ struct Step { std::uint64_t steps = 1; };   // while paused: advance this many s
 struct Reset {};                              // reload the scene file and start again
 struct LoadScene { std::string path; };       // a scene file (names are resolved by the UI)
 struct SetSpeed { Speed speed; };
+// The accuracy preset (engine/presets.hpp: classroom, balanced, publication; "" = each scene file's own
+// settings): reloads the current scene with it, and every scene loaded after it gets it too.
+struct SetAccuracyPreset { std::string name; };
 struct ReleaseHeld {};                        // let the scene's protocol drive the parameters again
 }  // namespace cmd
 
 using Command = std::variant<cmd::SetParameter, cmd::SetRunning, cmd::Step, cmd::Reset, cmd::LoadScene,
-                             cmd::SetSpeed, cmd::ReleaseHeld>;
+                             cmd::SetSpeed, cmd::ReleaseHeld, cmd::SetAccuracyPreset>;
 
 }  // namespace cellsim::app

@@ -36,6 +36,8 @@ struct EngineFrame {
     std::string scene_path, scene_name, scene_category, scene_description;
     std::vector<std::string> effects;          // the effects the scene lists
     std::vector<LiveParameter> live_parameters;
+    std::string accuracy_preset;               // the accuracy preset the scene runs with, "" = its own settings
+    std::string accuracy_choice;               // what the user chose ("" = each scene's own), even if it did not apply
 
     Snapshot snapshot;           // flagged_fluid/flagged_wall set when a health check failed
     Measurements measurements;   // the newest measurement

@@ -7,6 +7,7 @@
 
 #include "engine/health.hpp"
 #include "engine/input_error.hpp"
+#include "engine/presets.hpp"
 #include "engine/scene.hpp"
 
 namespace cellsim::app {
@@ -26,8 +27,9 @@ std::string keyOf(const std::string& table, const std::string& key) { return tab
 
 }  // namespace
 
-EngineThread::EngineThread(std::string scene_path, Speed speed, bool start_running)
-    : scene_path_(std::move(scene_path)), running_(start_running), speed_(speed),
+EngineThread::EngineThread(std::string scene_path, Speed speed, bool start_running, std::string accuracy_preset)
+    : scene_path_(std::move(scene_path)), accuracy_preset_(std::move(accuracy_preset)), running_(start_running),
+      speed_(speed),
       thread_([this] { run(); }) {}
 
 EngineThread::~EngineThread() {
@@ -175,6 +177,9 @@ void EngineThread::apply(const Command& command) {
                 frames_used_ = frames_shown_.load(std::memory_order_relaxed);
             } else if constexpr (std::is_same_v<T, cmd::ReleaseHeld>) {
                 held_.clear();
+            } else if constexpr (std::is_same_v<T, cmd::SetAccuracyPreset>) {
+                accuracy_preset_ = c.name;
+                load(scene_path_);
             }
         },
         command);
@@ -197,7 +202,17 @@ void EngineThread::load(const std::string& path) {
     if (paused_by_health_) running_ = true;
     paused_by_health_ = false;
     try {
-        runner_ = std::make_unique<Runner>(loadScene(path));
+        Scene scene = loadScene(path);
+        if (!accuracy_preset_.empty()) {
+            try {
+                applyPreset(scene, accuracy_preset_);
+            } catch (const InputError& e) {  // e.g. a scene without fluid has no resolution to scale
+                scene = loadScene(path);
+                addNote("accuracy preset '" + accuracy_preset_ + "' does not apply here (" + e.what() +
+                        "): the scene runs with its own settings");
+            }
+        }
+        runner_ = std::make_unique<Runner>(std::move(scene));
         // The app never saves the last good state; capturing it at every measurement would only cost time.
         runner_->keepLastGoodState(false);
     } catch (const std::exception& e) {  // InputError from a bad scene, or anything else from setup
@@ -283,6 +298,7 @@ void EngineThread::publish() {
     f.speed = speed_;
     f.error = error_;
     f.scene_path = scene_path_;
+    f.accuracy_choice = accuracy_preset_;
     f.steps_per_second = steps_per_second_;
     f.held.clear();
     for (const auto& [name, p] : held_) f.held.push_back(name);
@@ -293,6 +309,7 @@ void EngineThread::publish() {
         f.scene_name = f.scene_category = f.scene_description = "";
         f.effects.clear();
         f.live_parameters.clear();
+        f.accuracy_preset.clear();
         f.snapshot = Snapshot{};
         f.measurements = Measurements{};
         f.budget = StepBudget{};
@@ -320,6 +337,7 @@ void EngineThread::publish() {
     f.scene_name = scene.name;
     f.scene_category = scene.category;
     f.scene_description = scene.description;
+    f.accuracy_preset = scene.preset;
     f.effects = scene.effects;
     f.live_parameters.clear();
     for (const std::string& effect : scene.effects) {

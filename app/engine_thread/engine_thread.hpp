@@ -28,8 +28,10 @@ namespace cellsim::app {
 
 class EngineThread {
 public:
-    // Starts the thread, which loads the scene file and runs it (or waits paused when !start_running).
-    explicit EngineThread(std::string scene_path, Speed speed = {}, bool start_running = true);
+    // Starts the thread, which loads the scene file (with the accuracy preset, "" = the file's own settings)
+    // and runs it (or waits paused when !start_running).
+    explicit EngineThread(std::string scene_path, Speed speed = {}, bool start_running = true,
+                          std::string accuracy_preset = {});
     ~EngineThread();  // stops after the current measurement interval and joins
     EngineThread(const EngineThread&) = delete;
     EngineThread& operator=(const EngineThread&) = delete;
@@ -62,6 +64,7 @@ private:
     std::atomic<std::uint64_t> frames_shown_{0};
 
     std::string scene_path_;
+    std::string accuracy_preset_;            // the user's accuracy preset for every load, "" = the file's own
     std::unique_ptr<Runner> runner_;
     std::uint64_t run_id_ = 0, serial_ = 0;
     bool running_ = true;

@@ -7,6 +7,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
 
 add_library(cellsim_gui STATIC
+  accuracy_picker.cpp
   controls_panel.cpp
   gui_actions.cpp
   gui_app.cpp

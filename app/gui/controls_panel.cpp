@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/gui/accuracy_picker.hpp"
 #include "app/gui/gui_style.hpp"
 #include "app/gui/param_slider.hpp"
 #include "app/gui/water_potential.hpp"
@@ -186,12 +187,12 @@ void waterControls(const EngineFrame& f, GuiActions& actions) {
 void presetButtons(const EngineFrame& f, GuiActions& actions) {
     const bool present = sceneHasEffect(f, "osmotic_transport");
     int count = 0;
-    const Preset* list = presets(count);
+    const WaterPreset* list = waterPresets(count);
     const float width = (ImGui::GetContentRegionAvail().x - (count - 1) * ImGui::GetStyle().ItemSpacing.x) / count;
     ImGui::BeginDisabled(!present);
     for (int i = 0; i < count; ++i) {
         if (i > 0) ImGui::SameLine();
-        if (ImGui::Button(list[i].label, ImVec2(width, 0))) actions.applyPreset(f, list[i]);
+        if (ImGui::Button(list[i].label, ImVec2(width, 0))) actions.applyWaterPreset(f, list[i]);
         tooltip(present ? list[i].explanation
                         : "Not available: this scene has no water transport (osmotic_transport), "
                           "so there is no outside water potential to set.");
@@ -248,6 +249,7 @@ void heldAndNotes(const EngineFrame& f, GuiActions& actions) {
 
 void drawControls(const EngineFrame& f, GuiActions& actions) {
     scenePicker(f, actions);
+    drawAccuracyPicker(f, actions);
     runButtons(f, actions);
     speedControls(actions);
     fieldPicker(actions);

@@ -4,9 +4,9 @@
 
 namespace cellsim::app::gui {
 
-const Preset* presets(int& count) {
+const WaterPreset* waterPresets(int& count) {
     // The three states of the drying experiment (MODEL §4.2): Psi_e set, the cell follows to steady state.
-    static const Preset list[] = {
+    static const WaterPreset list[] = {
         {"Fresh", "Pure water outside (Ψₑ = 0): the cell takes up water until turgor balances Π.", 0.0},
         {"Turgor loss", "Ψₑ = −0.3 MPa, equal to Π: turgor falls to about zero, the cell barely shrinks.", -0.3e6},
         {"Dried", "Ψₑ = −0.75 MPa, well below Π: water leaves and the cell shrinks. With the solute fixed "
@@ -20,7 +20,7 @@ bool sceneHasEffect(const EngineFrame& f, const std::string& effect) {
     return std::find(f.effects.begin(), f.effects.end(), effect) != f.effects.end();
 }
 
-void GuiActions::applyPreset(const EngineFrame& f, const Preset& p) {
+void GuiActions::applyWaterPreset(const EngineFrame& f, const WaterPreset& p) {
     if (!sceneHasEffect(f, "osmotic_transport")) {
         ui_.tell("Preset '" + std::string(p.label) + "' needs water transport (osmotic_transport), which scene '" +
                  f.scene_name + "' does not have.");

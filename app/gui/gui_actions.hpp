@@ -10,13 +10,13 @@
 
 namespace cellsim::app::gui {
 
-// One classroom preset: an external water potential for the scene's osmotic_transport.
-struct Preset {
+// One classroom water preset: an external water potential for the scene's osmotic_transport.
+struct WaterPreset {
     const char* label;        // "Turgor loss"
     const char* explanation;  // tooltip
     double external_potential_Pa;
 };
-const Preset* presets(int& count);
+const WaterPreset* waterPresets(int& count);
 
 class GuiActions {
 public:
@@ -31,12 +31,17 @@ public:
         engine_.push(cmd::SetParameter{table, key, value_si});
     }
     void releaseHeld() { engine_.push(cmd::ReleaseHeld{}); }
+    // An accuracy preset (engine/presets.hpp) or "" for each scene's own settings: restarts the scene.
+    void setAccuracyPreset(const std::string& name) {
+        engine_.push(cmd::SetAccuracyPreset{name});
+        ui_.tell(name.empty() ? "Accuracy: the scene's own settings (restarted)" : "Accuracy preset: " + name + " (restarted)");
+    }
     void setSpeed(const Speed& speed) {
         ui_.speed = speed;
         engine_.push(cmd::SetSpeed{speed});
     }
     // Applies the preset to osmotic_transport, or says why it cannot.
-    void applyPreset(const EngineFrame& f, const Preset& p);
+    void applyWaterPreset(const EngineFrame& f, const WaterPreset& p);
 
     void screenshot() { ui_.screenshot_requested = true; }
     void toggleRecording() { record_toggle_requested_ = true; }

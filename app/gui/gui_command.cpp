@@ -10,6 +10,7 @@
 
 #include "app/gui/gui_app.hpp"
 #include "app/scene_paths.hpp"
+#include "engine/presets.hpp"
 
 namespace cellsim::app {
 
@@ -37,6 +38,8 @@ std::function<int()> addGuiCommand(CLI::App& app) {
                        ->check(CLI::PositiveNumber);
     cmd->add_option("--screenshot", options->screenshot_path, "with --frames: save the last frame, whole window, as PNG")
         ->needs(frames);
+    cmd->add_option("--preset", options->accuracy_preset,
+                    "start with this accuracy preset: classroom, balanced or publication (docs/accuracy.md)");
     cmd->add_flag("--large-font", options->large_font, "start in large-font mode (toggle with L)");
     cmd->add_option("--max-fps", options->max_fps, "cap the window's frame rate, 0 for none [frames/s]")
         ->check(CLI::NonNegativeNumber)
@@ -50,6 +53,11 @@ std::function<int()> addGuiCommand(CLI::App& app) {
         if (!std::filesystem::exists(options->scene_path)) {
             std::cerr << "cellsim gui: error: no scene '" << *scene
                       << "': give a scene file or one of the names `cellsim scenes` lists\n";
+            return 2;
+        }
+        if (!options->accuracy_preset.empty() && !findPreset(options->accuracy_preset)) {
+            std::cerr << "cellsim gui: error: --preset " << options->accuracy_preset
+                      << ": unknown accuracy preset; valid: " << presetNames() << "\n";
             return 2;
         }
         return gui::runGui(*options);

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "app/gui/accuracy_picker.hpp"
 #include "app/gui/shortcuts.hpp"
 
 namespace cellsim::app::gui {
@@ -29,16 +30,17 @@ float drawMenuBar(const EngineFrame& f, GuiActions& actions, bool recording) {
     }
     if (ImGui::BeginMenu("Presets")) {
         int count = 0;
-        const Preset* list = presets(count);
+        const WaterPreset* list = waterPresets(count);
         const bool present = sceneHasEffect(f, "osmotic_transport");
         for (int i = 0; i < count; ++i) {
-            if (ImGui::MenuItem(list[i].label, nullptr, false, present)) actions.applyPreset(f, list[i]);
+            if (ImGui::MenuItem(list[i].label, nullptr, false, present)) actions.applyWaterPreset(f, list[i]);
             if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
                 ImGui::SetTooltip("%s", present ? list[i].explanation
                                                 : "This scene has no water transport (osmotic_transport).");
         }
         ImGui::EndMenu();
     }
+    drawAccuracyMenu(f, actions);
     if (ImGui::BeginMenu("View")) {
         if (ImGui::MenuItem("Hide controls", "Tab", ui.hide_ui)) actions.toggleHideUi();
         if (ImGui::MenuItem("Large font", "L", ui.large_font)) actions.toggleLargeFont();

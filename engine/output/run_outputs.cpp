@@ -85,6 +85,7 @@ std::string summaryJson(const Simulation& sim, const Protocol& protocol, const M
     std::ostringstream o;
     o << "{\n";
     o << "  \"scene\": " << quote(sim.scene().name) << ",\n";
+    o << "  \"preset\": " << quote(sim.scene().preset) << ",\n";
     o << "  \"stop_reason\": " << quote(info.stop_reason) << ",\n";
     o << "  \"turgor_Pa\": " << num(m.turgor_Pa) << ",\n";
     o << "  \"turgor_all_particles_Pa\": " << num(m.turgor_all_Pa) << ",\n";

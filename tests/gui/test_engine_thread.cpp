@@ -149,6 +149,40 @@ TEST_CASE("engine_thread: pause then single steps then a clamped parameter then 
     CHECK(engine.frame().notes.empty());
 }
 
+TEST_CASE("engine_thread: an accuracy preset restarts the scene at its resolution and stays for later scenes") {
+    EngineThread engine(kSceneDir + "/fresh_cell.toml", Speed{}, /*start_running=*/false);
+    REQUIRE(waitForFrame(engine, [](const EngineFrame& f) { return f.has_scene; }));
+    CHECK(engine.frame().accuracy_preset.empty());
+    CHECK(engine.frame().snapshot.fluid_x_m.size() == 500);  // fresh_cell's own N_f (seed Table 1)
+
+    const std::uint64_t run = engine.frame().run_id;
+    engine.push(cmd::SetAccuracyPreset{"classroom"});
+    REQUIRE(waitForFrame(engine, [&](const EngineFrame& f) { return f.run_id == run + 1 && f.has_scene; }));
+    CHECK(engine.frame().accuracy_preset == "classroom");
+    CHECK(engine.frame().accuracy_choice == "classroom");
+    // The classroom preset's N_f = 250 seeds 256 particles on the square lattice (docs/accuracy.md table).
+    CHECK(engine.frame().snapshot.fluid_x_m.size() == 256);
+
+    engine.push(cmd::LoadScene{kSceneDir + "/drying_cell.toml"});
+    REQUIRE(waitForFrame(engine, [&](const EngineFrame& f) { return f.run_id == run + 2 && f.has_scene; }));
+    CHECK(engine.frame().accuracy_preset == "classroom");
+    CHECK(engine.frame().snapshot.fluid_x_m.size() == 256);
+
+    // A scene with no fluid cannot take a resolution preset: it runs with its own settings and says why.
+    engine.push(cmd::LoadScene{kSceneDir + "/wall_only.toml"});
+    REQUIRE(waitForFrame(engine, [&](const EngineFrame& f) { return f.run_id == run + 3 && f.has_scene; }));
+    CHECK(engine.frame().accuracy_preset.empty());
+    CHECK(engine.frame().accuracy_choice == "classroom");
+    REQUIRE_FALSE(engine.frame().notes.empty());
+    CHECK(engine.frame().notes.back().find("does not apply") != std::string::npos);
+
+    engine.push(cmd::SetAccuracyPreset{""});
+    engine.push(cmd::LoadScene{kSceneDir + "/fresh_cell.toml"});
+    REQUIRE(waitForFrame(engine, [&](const EngineFrame& f) { return f.run_id == run + 5 && f.has_scene; }));
+    CHECK(engine.frame().accuracy_preset.empty());
+    CHECK(engine.frame().snapshot.fluid_x_m.size() == 500);
+}
+
 TEST_CASE("engine_thread: steps per frame follows the UI's frames") {
     Speed speed;
     speed.mode = Speed::Mode::StepsPerFrame;
