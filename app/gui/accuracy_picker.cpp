@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/gui/gui_style.hpp"
 #include "app/gui/param_slider.hpp"
 #include "engine/presets.hpp"
 
@@ -26,15 +27,6 @@ std::string tooltipText(const Preset& p) {
            " fluid particles; scenes loaded later get it too.";
 }
 
-void hoverTooltip(const std::string& text) {
-    if (!ImGui::IsItemHovered()) return;
-    ImGui::BeginTooltip();
-    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
-    ImGui::TextUnformatted(text.c_str());
-    ImGui::PopTextWrapPos();
-    ImGui::EndTooltip();
-}
-
 constexpr const char* kOwnTooltip =
     "Each scene file's own resolution and time step, as written (most scenes: N_f = 500, dt 5 ns). "
     "docs/accuracy.md gives their measured error too (N_f = 500: up to 1.6 %).";
@@ -49,7 +41,7 @@ void drawAccuracyMenu(const EngineFrame& f, GuiActions& actions) {
         const std::string expectation = shortExpectation(p);
         if (ImGui::MenuItem(p.name.c_str(), expectation.c_str(), f.accuracy_choice == p.name))
             actions.setAccuracyPreset(p.name);
-        hoverTooltip(tooltipText(p));
+        hoverTooltip(tooltipText(p).c_str());
     }
     ImGui::EndMenu();
 }
@@ -67,11 +59,11 @@ void drawAccuracyPicker(const EngineFrame& f, GuiActions& actions) {
         for (const Preset& p : presets()) {
             const std::string item = p.name + "  (" + shortExpectation(p) + ")";
             if (ImGui::Selectable(item.c_str(), chosen == &p)) actions.setAccuracyPreset(p.name);
-            hoverTooltip(tooltipText(p));
+            hoverTooltip(tooltipText(p).c_str());
         }
         ImGui::EndCombo();
     }
-    hoverTooltip(chosen ? tooltipText(*chosen) : std::string(kOwnTooltip));
+    hoverTooltip(chosen ? tooltipText(*chosen).c_str() : kOwnTooltip);
     // The preset the running scene really has (a scene without fluid keeps its own settings: see the note).
     if (const Preset* running = findPreset(f.accuracy_preset)) {
         char line[160];

@@ -18,14 +18,7 @@ namespace {
 
 constexpr double kNoteSeconds = 12.0;  // how long a new clamp note stays on screen
 
-void tooltip(const char* text) {
-    if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
-    ImGui::BeginTooltip();
-    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
-    ImGui::TextUnformatted(text);
-    ImGui::PopTextWrapPos();
-    ImGui::EndTooltip();
-}
+void tooltip(const char* text) { hoverTooltip(text); }
 
 // One line of text cut with "…" to the width left, the whole text in a tooltip: keeps the panel's rows fixed.
 void textLine(const std::string& text) {

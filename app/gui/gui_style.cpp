@@ -79,4 +79,13 @@ void applyStyle(const Fonts& fonts, bool large_font) {
     ImGui::GetStyle() = style;
 }
 
+void hoverTooltip(const char* text, float width_em) {
+    if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * width_em);
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
 }  // namespace cellsim::app::gui

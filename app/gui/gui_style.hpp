@@ -28,4 +28,8 @@ void applyStyle(const Fonts& fonts, bool large_font);
 // Pixels of one text line in the current mode, for layout (18 or 26).
 float fontPixels(bool large_font);
 
+// The hovered item's tooltip (also over disabled items, to say why they are off), wrapped at width_em
+// font sizes.
+void hoverTooltip(const char* text, float width_em = 28.0f);
+
 }  // namespace cellsim::app::gui

@@ -101,8 +101,10 @@ void plotXY(const char* id, const PlotAxes& axes, const std::vector<PlotSeries>&
         dl->AddRect(p0, p1, IM_COL32(90, 90, 90, 255));
         const float wrap = p1.x - p0.x - 12.0f;
         const ImVec2 t = ImGui::CalcTextSize(empty_message, nullptr, false, wrap);
-        dl->AddText(nullptr, 0.0f, ImVec2(0.5f * (p0.x + p1.x - t.x), 0.5f * (p0.y + p1.y - t.y)),
+        dl->PushClipRect(p0, p1, true);  // a message taller than a small frame stays inside it
+        dl->AddText(nullptr, 0.0f, ImVec2(0.5f * (p0.x + p1.x - t.x), std::max(p0.y, 0.5f * (p0.y + p1.y - t.y))),
                     IM_COL32(70, 70, 70, 255), empty_message, nullptr, wrap);
+        dl->PopClipRect();
         ImGui::PopID();
         return;
     }

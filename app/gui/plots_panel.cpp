@@ -47,8 +47,8 @@ void drawPlots(const EngineFrame& f, const std::vector<ReferenceCurve>& referenc
     plotXY("turgor", turgor_axes, {turgor}, size);
 
     const bool fresh = f.fresh.valid && f.fresh.mass_kg > 0 && f.fresh.area_m2 > 0;
-    const char* waiting = "X/X0 and A/A0 are measured against the fresh cell: they start when the scene's "
-                          "'fresh' stage has reached steady state.";
+    // Short enough for one line of the smallest plot: X/X0 and A/A0 are relative to the fresh steady state.
+    const char* waiting = "starts when the fresh stage is steady";
     PlotSeries moisture, area_vs_moisture;
     moisture.colour = area_vs_moisture.colour = kPlotLineColour;
     moisture.mark_last = area_vs_moisture.mark_last = true;

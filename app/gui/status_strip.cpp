@@ -25,14 +25,7 @@ std::string seconds(double s) {
     return text;
 }
 
-void tooltip(const std::string& text) {
-    if (!ImGui::IsItemHovered()) return;
-    ImGui::BeginTooltip();
-    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
-    ImGui::TextUnformatted(text.c_str());
-    ImGui::PopTextWrapPos();
-    ImGui::EndTooltip();
-}
+void tooltip(const std::string& text) { hoverTooltip(text.c_str(), 30.0f); }
 
 // Continues the line with `text` if it fits in the strip, else starts a new line (a narrow or large-font
 // window wraps instead of cutting the numbers off).
