@@ -43,7 +43,10 @@ Measurements measure(const World& world) {
         if (!std::isfinite(w.x[k]) || !std::isfinite(w.y[k]) || !std::isfinite(w.vx[k]) || !std::isfinite(w.vy[k]))
             m.finite = false;
     }
+    // X counts water only (MODEL §6.2); the water balance uses the whole fluid mass, which the declaration of
+    // dry solids does not change.
     m.mass_kg = mass;
+    for (double sm : f.solid_mass) m.mass_kg -= sm;
     m.kinetic_J = ke;
     m.max_speed_m_s = std::sqrt(vmax2);
     m.wall_elastic_J = world.wall_elastic_energy_J;

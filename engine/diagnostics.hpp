@@ -24,7 +24,7 @@ struct Measurements {
     double d_eq_m = 0, d_feret_m = 0, major_m = 0, minor_m = 0;
     double circularity = 0, roundness = 0, elongation = 0, compactness = 0;  // MODEL §6.1 definitions
     // Fluid
-    double mass_kg = 0;
+    double mass_kg = 0;              // water in the cell [kg] (fluid mass less any dry-matter share, MODEL §6.2)
     double density_ratio_min = 1, density_ratio_max = 1;  // rho / rho0
     double max_speed_m_s = 0;
     // Energies [J]

@@ -25,6 +25,8 @@ const std::vector<EffectInfo>& effectRegistry() {
         effects::leapfrogInfo(),          effects::xsphInfo(),           effects::osmoticTransportInfo(),
         effects::smoothingRescaleInfo(),  effects::wallContractionInfo(),
         effects::shepardDensityInfo(),
+        // Drying mechanisms (docs/drying.md): Transport phase, after the exchange.
+        effects::drySolidsInfo(),         effects::turgorLawInfo(),      effects::wallStiffeningInfo(),
     };
     return table;
 }

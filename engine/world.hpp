@@ -42,6 +42,9 @@ struct FluidState {
     std::vector<double> fx, fy;            // total force at n [N]
     std::vector<double> ax_prev, ay_prev;  // acceleration of the previous step [m/s^2]
     std::vector<std::uint8_t> near_wall;   // 1 when a wall or virtual bead lies within 2h (MODEL §3.4, §0.4 P1)
+    // Dry-matter share of each mass [kg], as the mass of water (rho0) that would fill the same volume; empty
+    // when the cell holds only water. Written once by the dry_solids effect; water transport never changes it.
+    std::vector<double> solid_mass;
     std::size_t size() const { return x.size(); }
 };
 
@@ -113,12 +116,22 @@ struct World {
     double permeability_m_Pa_s = 0;        // Lp in force [m Pa^-1 s^-1]
     bool has_transport = false;
 
+    // Wall stiffness relative to the scene's modulus, s_k(X/X0) of MODEL §4.3 (written by wall_stiffening).
+    double wall_modulus_factor = 1.0;
+
     // Energies updated by the effects that own them.
     double wall_elastic_energy_J = 0;      // wall_spring (and wall_bending) stored energy [J]
 
     double fluidMass() const {
         double m = 0;
         for (double v : fluid.mass) m += v;
+        return m;
+    }
+    // The water in the cell [kg]: the fluid mass less its dry-matter share (= fluidMass() without dry solids).
+    // Moisture X/X0, the van 't Hoff law and the flux act on this mass (MODEL §6.2: X counts water only).
+    double waterMass() const {
+        double m = fluidMass();
+        for (double v : fluid.solid_mass) m -= v;
         return m;
     }
     std::size_t wallCentres() const { return 2 * wall.size(); }

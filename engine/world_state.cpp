@@ -1,5 +1,7 @@
 #include "engine/world_state.hpp"
 
+#include <cmath>
+
 namespace cellsim {
 
 void serialize(StateArchive& ar, World& w) {
@@ -29,6 +31,7 @@ void serialize(StateArchive& ar, World& w) {
                     &f.mass, &f.pressure, &f.fx, &f.fy, &f.ax_prev, &f.ay_prev})
         ar.io(*a);
     ar.io(f.near_wall);
+    ar.io(f.solid_mass);
 
     auto& p = w.fluid_pairs;
     for (auto* a : {&p.list_i, &p.list_j, &p.i, &p.j}) ar.io(*a);
@@ -53,6 +56,7 @@ void serialize(StateArchive& ar, World& w) {
     ar.io(w.permeability_m_Pa_s);
     ar.io(w.has_transport);
     ar.io(w.wall_elastic_energy_J);
+    ar.io(w.wall_modulus_factor);
 }
 
 void validateLoadedWorld(const StateArchive& ar, const World& w) {
@@ -69,6 +73,10 @@ void validateLoadedWorld(const StateArchive& ar, const World& w) {
                           &f.mass, &f.pressure, &f.fx, &f.fy, &f.ax_prev, &f.ay_prev})
         if (a->size() != nf) ar.fail("fluid arrays of different lengths");
     if (f.near_wall.size() != nf) ar.fail("fluid arrays of different lengths");
+    if (!f.solid_mass.empty() && f.solid_mass.size() != nf) ar.fail("fluid arrays of different lengths");
+    for (std::size_t a = 0; a < f.solid_mass.size(); ++a)
+        if (!(f.solid_mass[a] >= 0) || !(f.solid_mass[a] <= f.mass[a])) ar.fail("a dry-matter share out of range");
+    if (!(w.wall_modulus_factor > 0) || !std::isfinite(w.wall_modulus_factor)) ar.fail("wall modulus factor not positive");
     const auto& p = w.fluid_pairs;
     const std::size_t np = p.list_i.size();
     if (p.list_j.size() != np || p.i.size() != p.j.size() || p.count > p.i.size() || p.dx.size() != p.i.size() ||

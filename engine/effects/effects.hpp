@@ -19,5 +19,8 @@ EffectInfo osmoticTransportInfo();    // osmotic_transport.cpp    MODEL §3, §0
 EffectInfo smoothingRescaleInfo();    // smoothing_rescale.cpp    MODEL §4.4.1 step 5, §4.4.2
 EffectInfo wallContractionInfo();     // wall_contraction.cpp     MODEL §4.3, §4.4.2
 EffectInfo shepardDensityInfo();      // shepard_density.cpp      MODEL §2.7 option 2, §4.4.2
+EffectInfo drySolidsInfo();           // dry_solids.cpp           docs/drying.md (dry matter, apple 86.67 % water)
+EffectInfo turgorLawInfo();           // turgor_law.cpp           MODEL §4.3 (prescribed turgor-moisture law)
+EffectInfo wallStiffeningInfo();      // wall_stiffening.cpp      MODEL §4.3 (wall stiffness with moisture)
 
 }  // namespace cellsim::effects

@@ -4,7 +4,9 @@
 // Pi is constant (seed-literal, MODEL §3.5) or van 't Hoff, Pi = Pi_ref M_ref / M (fixed solute, MODEL §4.2 P2);
 // M_ref is the fluid mass at the moment the van 't Hoff law is switched on, unless given.
 // The mass change is spread uniformly: m_a <- s m_a and rho_a <- s rho_a with s = 1 + dM/M (MODEL §3.3), so the
-// particle volume is kinematic and added water first raises pressure.
+// particle volume is kinematic and added water first raises pressure. M is the water mass: with dry solids
+// (dry_solids effect) only each particle's water share w_a = m_a - s_a is scaled, w_a <- (1 + dM/M) w_a, the
+// density by the particle's own mass ratio, and Pi = Pi_ref M_ref/M counts the solute per water (van 't Hoff).
 #include <algorithm>
 #include <cmath>
 
@@ -26,17 +28,17 @@ public:
         const bool vant_hoff = params_.choice("osmotic_law") == "van_t_hoff";
         if (vant_hoff && !vant_hoff_) {
             const double given = params_.real("reference_mass_kg");
-            m_ref_kg_ = given > 0 ? given : world.fluidMass();
+            m_ref_kg_ = given > 0 ? given : world.waterMass();
         }
         vant_hoff_ = vant_hoff;
         world.has_transport = true;
         world.permeability_m_Pa_s = lp_;
         world.external_potential_Pa = psi_e_Pa_;
-        world.osmotic_potential_Pa = osmoticPotential(world.fluidMass());
+        world.osmotic_potential_Pa = osmoticPotential(world.waterMass());
     }
     void run(Phase, World& world) override {
         auto& f = world.fluid;
-        const double m = world.fluidMass();
+        const double m = world.waterMass();
         if (m <= 0) return;
         const double pi = osmoticPotential(m);
         const double turgor = interiorTurgor(world);
@@ -52,9 +54,17 @@ public:
         flux_kg_s = std::clamp(flux_kg_s, -cap_kg_s, cap_kg_s);
         const double dm = flux_kg_s * world.dt_s;
         const double s = 1.0 + dm / m;
-        for (std::size_t a = 0; a < f.size(); ++a) {
-            f.mass[a] *= s;
-            f.rho[a] *= s;
+        if (f.solid_mass.empty()) {
+            for (std::size_t a = 0; a < f.size(); ++a) {
+                f.mass[a] *= s;
+                f.rho[a] *= s;
+            }
+        } else {
+            for (std::size_t a = 0; a < f.size(); ++a) {
+                const double m_new = f.solid_mass[a] + s * (f.mass[a] - f.solid_mass[a]);
+                f.rho[a] *= m_new / f.mass[a];
+                f.mass[a] = m_new;
+            }
         }
         world.integrated_flux_kg += dm;
         world.last_flux_kg_s = flux_kg_s;

@@ -1,6 +1,6 @@
 // Wall contraction with drying (MODEL §4.3, later papers; §4.4.2): the wall rest length falls with the
 // moisture content,
-//   l0_k = l0_k,fresh [1 - c_w (1 - X/X0)],   X/X0 = M / M_fresh,
+//   l0_k = l0_k,fresh [1 - c_w (1 - X/X0)],   X/X0 = M / M_fresh  (M the water mass),
 // so a wall that warps without stretching loses perimeter as SEM images of dried apple show (-30 %).
 // M_fresh and l0_fresh are taken when the effect is first enabled (a stage switches it on at the fresh
 // state); the change follows the water, so it is as gradual as the drying. c_w is a fit to the perimeter
@@ -22,7 +22,7 @@ public:
     }
     void run(Phase, World& world) override {
         if (!enabled_ || world.step % interval_ != 0) return;
-        const double m = world.fluidMass();
+        const double m = world.waterMass();  // X counts water only (MODEL §6.2)
         if (!captured_) {
             m_fresh_kg_ = m;
             l0_fresh_m_ = world.wall.rest_length_m;

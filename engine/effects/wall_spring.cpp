@@ -3,6 +3,7 @@
 //   compression (lambda < 1): T = k_s (l - l0),  k_s = 4 G t_w H / l0   (linear branch, default: a thin wall
 //   buckles rather than stiffening, and the neo-Hookean tangent at lambda = 0.8 would break dt, MODEL §5.3)
 // Force on k: +T e, on k+1: -T e, with e the unit vector from k to k+1.
+// G is the scene's modulus times world.wall_modulus_factor (1 unless wall_stiffening changes it with moisture).
 #include <algorithm>
 #include <cmath>
 
@@ -27,6 +28,7 @@ public:
         auto& w = world.wall;
         const std::size_t n = w.size();
         w.tension_N.resize(n);
+        const double gth_N = gth_N_ * world.wall_modulus_factor;
         double energy = 0;
         for (std::size_t k = 0; k < n; ++k) {
             const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
@@ -39,13 +41,13 @@ public:
             switch (b) {
             case Branch::NeoHookean: {
                 const double inv = 1.0 / lambda;
-                t = gth_N_ * (lambda - inv * inv * inv);
+                t = gth_N * (lambda - inv * inv * inv);
                 // W = (G/2)(lambda^2 + lambda^-2 - 2) per reference volume l0 t_w H.
-                energy += 0.5 * gth_N_ * l0 * (lambda * lambda + inv * inv - 2.0);
+                energy += 0.5 * gth_N * l0 * (lambda * lambda + inv * inv - 2.0);
                 break;
             }
             case Branch::Linear: {
-                const double ks = 4.0 * gth_N_ / l0;
+                const double ks = 4.0 * gth_N / l0;
                 t = ks * (l - l0);
                 energy += 0.5 * ks * (l - l0) * (l - l0);
                 break;
@@ -69,7 +71,7 @@ public:
         // default laws; with the neo-Hookean compression branch it is taken at lambda = 0.8 (factor (1+3/0.8^4)/4).
         if (world.wall.size() == 0 || world.wall.fixed) return {};
         const double l0 = *std::min_element(world.wall.rest_length_m.begin(), world.wall.rest_length_m.end());
-        double k = 4.0 * gth_N_ / l0;
+        double k = 4.0 * gth_N_ * world.wall_modulus_factor / l0;
         if (compression_ == Branch::NeoHookean) k *= (1.0 + 3.0 / std::pow(0.8, 4)) / 4.0;
         return {std::sqrt(world.wall.bead_mass_kg / k), "wall spring chain 2/omega_max"};
     }

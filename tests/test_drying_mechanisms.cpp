@@ -1,0 +1,145 @@
+// The drying mechanisms beyond the seed (docs/drying.md): dry matter that keeps its volume (dry_solids), a
+// prescribed turgor-moisture law (turgor_law) and a wall stiffness that changes with moisture
+// (wall_stiffening), each against an independent law: mass balance, the P2 water-potential balance with the
+// prescribed turgor, the neo-Hookean hoop strain with the changed modulus.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine/effect.hpp"
+#include "engine/runner.hpp"
+#include "engine/scene.hpp"
+
+using namespace cellsim;
+
+namespace {
+
+Scene scene(const std::string& name) { return loadScene(std::string(CELLSIM_SCENE_DIR) + "/" + name + ".toml"); }
+
+void set(Scene& s, const std::string& table, const std::string& key, double value) {
+    ParamSet& ps = s.table(table);
+    const int i = ps.indexOf(key);
+    REQUIRE_MESSAGE(i >= 0, table, ".", key);
+    ps.setNumber(i, value);
+}
+
+// Adds an effect the scene does not list, with its defaults.
+void addEffect(Scene& s, const std::string& name) {
+    const EffectInfo* info = findEffect(name);
+    REQUIRE(info != nullptr);
+    s.effects.push_back(name);
+    s.tables[name] = ParamSet(name, &info->params);
+}
+
+struct Run {
+    std::vector<StageRecord> records;
+    bool clean = true;        // no fluid outside the wall, no self-crossing, at every measurement
+    double max_balance = 0;   // water balance |M - M(0) - flux| / M
+};
+
+Run run(Scene s) {
+    Runner runner(std::move(s));
+    Run r;
+    while (runner.advance(RunTarget{-1, true})) {
+        const Measurements& m = runner.last();
+        r.clean = r.clean && m.fluid_outside == 0 && !m.wall_self_intersects;
+        r.max_balance = std::max(r.max_balance, m.water_balance_rel);
+    }
+    REQUIRE_MESSAGE(runner.healthy(), runner.failure().message);
+    r.records = runner.protocol().records();
+    return r;
+}
+
+double solidVolumeFraction(double wet_basis, double rho_s, double rho_w) {
+    const double v = (1 - wet_basis) / wet_basis * rho_w / rho_s;
+    return v / (1 + v);
+}
+
+}  // namespace
+
+TEST_CASE("dry_solids: the dried area follows the mass balance A/A0 = phi_s + (1 - phi_s) X/X0") {
+    // Reduced dry_solids_drying: inflate, fresh (dry matter declared), -0.15 MPa (solute fixed, h follows the
+    // mass), then -0.5 and -1.5 MPa (X/X0 ~ 0.6 and 0.2).
+    Scene s = scene("dry_solids_drying");
+    REQUIRE(s.stages.size() == 10);
+    s.stages = {s.stages[0], s.stages[1], s.stages[2], s.stages[5], s.stages[8]};
+    const Run r = run(std::move(s));
+    REQUIRE(r.records.size() == 5);
+    CHECK(r.clean);
+    // The declaration moves nothing and the dry matter never crosses the wall: the whole fluid mass changes
+    // only by the integrated water flux (rounding ~1e-16 per step, as for the water-only cell).
+    CHECK(r.max_balance <= 1e-9);
+    const double phi_s = solidVolumeFraction(0.8667, 1500, 1000);  // 0.0930
+    const Measurements& fresh = r.records[1].end;
+    for (std::size_t i = 3; i < r.records.size(); ++i) {
+        const StageRecord& rec = r.records[i];
+        INFO(rec.label);
+        CHECK(rec.steady);
+        const double x = rec.end.mass_kg / fresh.mass_kg, a = rec.end.area_m2 / fresh.area_m2;
+        // X counts water: the fixed-solute law of P2 is unchanged (1 %, as for the water-only cell).
+        CHECK(x == doctest::Approx(-300e3 / (rec.end.external_Pa - rec.end.turgor_Pa)).epsilon(0.01));
+        // Mass balance of the content (flaccid, P ~ 0): A/A0 = phi_s + (1 - phi_s) X/X0, against the fresh cell
+        // compressed by 300 kPa / K = 1.5 %. The wall polygon adds the wall-fluid gap layer, a near-constant
+        // area because the wall keeps its length: +0.023 A0 at X/X0 = 0.2 in the water-only sweep (intercept
+        // 0.024 of its fit). 0.035 bounds that layer; the dry matter adds 0.074 at X/X0 = 0.2, twice as much,
+        // so a cell whose solids leave with the water fails here.
+        const double law = (phi_s + (1 - phi_s) * x) * (1 + 300e3 / 20e6);
+        CHECK(std::abs(a - law) <= 0.035);
+        CHECK(a - law >= 0.0);
+        // Sound: no voids, no lobes of a few particles, one body, wall area = fluid area + gap within 10 %.
+        CHECK(rec.shape.void_fraction <= 0.05);
+        CHECK(rec.shape.min_lobe_particles >= 10);
+        CHECK(rec.shape.fluid_pieces == 1);
+        CHECK(rec.shape.area_balance == doctest::Approx(1.0).epsilon(0.10));
+    }
+}
+
+TEST_CASE("turgor_law: the steady turgor follows P_T0 X/X0 and the moisture solves Psi_e = P_T0 X + Pi_ref/X") {
+    Scene s = scene("water_potential_drying");
+    addEffect(s, "turgor_law");
+    set(s, "turgor_law", "enabled", 0);
+    set(s, "turgor_law", "law", 1);  // linear
+    // Fresh, -0.15 MPa (law, van 't Hoff and h switched on), -0.5 MPa.
+    s.stages = {s.stages[0], s.stages[1], s.stages[4]};
+    s.stages[1].changes.push_back({"turgor_law", "enabled", 1});
+    const Run r = run(std::move(s));
+    REQUIRE(r.records.size() == 3);
+    CHECK(r.clean);
+    const Measurements& fresh = r.records[0].end;
+    for (std::size_t i = 1; i < r.records.size(); ++i) {
+        const StageRecord& rec = r.records[i];
+        INFO(rec.label);
+        CHECK(rec.steady);
+        const double x = rec.end.mass_kg / fresh.mass_kg, psi = rec.end.external_Pa;
+        // Psi_e = P0 x - 300 kPa / x  ->  P0 x^2 - Psi_e x - 300 kPa = 0 (P0 = 300 kPa).
+        const double p0 = 300e3, root = (psi + std::sqrt(psi * psi + 4 * p0 * 300e3)) / (2 * p0);
+        // The flux law closes to the 1 kPa steady tolerance (0.2-0.7 % of these Psi_e): 1 %.
+        CHECK(x == doctest::Approx(root).epsilon(0.01));
+        // The controller holds the interior turgor on the law; its residual enters Psi_c directly, which the
+        // steady test holds within 1 kPa of Psi_e: 1 kPa (measured 11-16 Pa).
+        CHECK(std::abs(rec.end.turgor_Pa - p0 * x) <= 1e3);
+    }
+    // -0.5 MPa without the law is flaccid at X/X0 = 0.6; with it the cell keeps 140 kPa and holds less water.
+    CHECK(r.records[2].end.turgor_Pa > 100e3);
+}
+
+TEST_CASE("wall_stiffening: the hoop strain at the fresh turgor follows the changed modulus") {
+    Scene s = scene("fresh_cell");
+    addEffect(s, "wall_stiffening");
+    // beta = 1 against a reference water mass twice the fresh one (1.836e-9 kg measured, MODEL §0.4 P6): at the
+    // end X/X0 ~ 0.5, so G is ~1.5 x 80 MPa while the turgor still settles at -Pi = 300 kPa.
+    set(s, "wall_stiffening", "stiffening_coefficient", 1.0);
+    set(s, "wall_stiffening", "reference_mass_kg", 2 * 1.836e-9);
+    const Run r = run(std::move(s));
+    REQUIRE(r.records.size() == 1);
+    const Measurements& m = r.records[0].end;
+    CHECK(r.records[0].steady);
+    const double factor = 1 + 1.0 * (1 - m.mass_kg / (2 * 1.836e-9));
+    CHECK(factor == doctest::Approx(1.5).epsilon(0.02));
+    // Neo-Hookean plane strain, G' t (lambda - lambda^-3) = P R0 lambda: lambda = (1 - P R0/(G' t))^(-1/4).
+    const double strain = std::pow(1 - m.turgor_Pa * 75e-6 / (80e6 * factor * 6e-6), -0.25) - 1;
+    // +-3 % covers the P2 settling scatter, as in the fresh_cell test; the unchanged modulus would give
+    // 1.2085 %, 50 % above this, so a factor that does not reach the wall fails.
+    CHECK(m.hoop_strain == doctest::Approx(strain).epsilon(0.03));
+    CHECK(m.turgor_Pa == doctest::Approx(300e3).epsilon(0.01));
+}
