@@ -112,12 +112,21 @@ ShapeMetrics measureShape(const World& world, double r0) {
     for (std::size_t a = 0; a < nf; ++a) s.fluid_pieces += root(parent, a) == a;
 
     // Lobes: behind each neck (beads k, l at least 3 apart along the ring, closer than 2 r0), the smaller side
-    // of the ring; count the fluid particles inside that sub-polygon.
+    // of the ring; count the fluid particles inside that sub-polygon. The smaller side must also be at least
+    // three neck widths (6 r0) long, or it cannot close a loop: a wall whose rest length has shrunk (contraction,
+    // turgor_law: 3 l0 = 5.7 um < 2 r0 at l0/l0,fresh = 0.4) would otherwise count every gentle bend as a neck.
+    std::vector<double> arc(nw + 1, 0.0);  // arc[i]: wall length from bead 0 to bead i [m]
+    for (std::size_t i = 0; i < nw; ++i) {
+        const std::size_t i1 = (i + 1 == nw) ? 0 : i + 1;
+        arc[i + 1] = arc[i] + std::hypot(w.x[i1] - w.x[i], w.y[i1] - w.y[i]);
+    }
     s.min_lobe_particles = static_cast<int>(nf);
     for (std::size_t k = 0; k < nw; ++k)
         for (std::size_t l = k + 3; l < nw; ++l) {
             const std::size_t ring = std::min(l - k, nw - (l - k));
             if (ring < 3 || std::hypot(w.x[k] - w.x[l], w.y[k] - w.y[l]) >= 2 * r0) continue;
+            const double inner = arc[l] - arc[k], side = std::min(inner, arc[nw] - inner);
+            if (side < 6 * r0) continue;
             ++s.necks;
             std::vector<double> lx, ly;
             const bool inner_smaller = (l - k) <= nw / 2;

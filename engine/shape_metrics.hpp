@@ -14,7 +14,7 @@ struct ShapeMetrics {
     double void_fraction = 0;        // empty grid nodes inside the fluid body / nodes inside it (grid spacing Delta)
     int fluid_pieces = 1;            // connected components of the fluid at 1.5 Delta
     int min_lobe_particles = 0;      // fewest fluid particles behind any wall neck (all particles if no neck)
-    int necks = 0;                   // wall necks: beads >= 3 apart on the ring, < 2 r0 apart in space
+    int necks = 0;                   // wall necks: beads >= 3 apart and >= 6 r0 of wall apart on the ring, < 2 r0 apart in space
 };
 
 // contact_r0_m: the wall-fluid contact distance r0 (the standoff of the fluid from the wall line).

@@ -5,10 +5,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/effect.hpp"
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
+#include "engine/shape_metrics.hpp"
+#include "engine/turgor.hpp"
+#include "test_support.hpp"
 
 using namespace cellsim;
 
@@ -142,4 +146,59 @@ TEST_CASE("wall_stiffening: the hoop strain at the fresh turgor follows the chan
     // 1.2085 %, 50 % above this, so a factor that does not reach the wall fails.
     CHECK(m.hoop_strain == doctest::Approx(strain).epsilon(0.03));
     CHECK(m.turgor_Pa == doctest::Approx(300e3).epsilon(0.01));
+}
+
+TEST_CASE("dry_solids declares phi_s of the content; osmotic_transport then scales only the water share") {
+    World w;
+    w.dt_s = 5e-9;
+    w.height_m = 1e-4;
+    w.rest_density_kg_m3 = 1000;
+    const double side = 10e-6;  // square wall, A_w = H * 40 um
+    test::resizeWall(w, 4);
+    w.wall.x = {0, side, side, 0};
+    w.wall.y = {0, 0, side, side};
+    test::resizeFluid(w, 2, 1e-10, 1000);
+    w.fluid.pressure = {100e3, 100e3};
+    auto solids = test::makeEffect("dry_solids");  // 86.67 % water, 1500 kg/m3, dissolved
+    solids->configure(w);
+    const double phi_s = solidVolumeFraction(0.8667, 1500, 1000);
+    CHECK(phi_s == doctest::Approx(0.0930).epsilon(1e-3));  // (0.1333/0.8667)(1000/1500) / (1 + that)
+    REQUIRE(w.fluid.solid_mass.size() == 2);
+    CHECK(w.fluid.solid_mass[0] == doctest::Approx(phi_s * 1e-10));
+    CHECK(w.waterMass() == doctest::Approx((1 - phi_s) * 2e-10));
+    solids->configure(w);  // configure runs again on every parameter change: declared once only
+    CHECK(w.waterMass() == doctest::Approx((1 - phi_s) * 2e-10));
+    auto transport = test::makeEffect("osmotic_transport");  // Pi = -300 kPa, Psi_e = 0: inflow
+    transport->configure(w);
+    transport->run(Phase::Transport, w);
+    const double dm = 1000 * 5e-6 * (1e-4 * 4 * side) * (0 - 100e3 + 300e3) * 5e-9;
+    CHECK(w.integrated_flux_kg == doctest::Approx(dm).epsilon(1e-12));
+    // Water share (1 - phi_s) 1e-10 grows by dM/M_w; the dry matter stays; rho follows the particle's mass.
+    const double water = (1 - phi_s) * 1e-10 * (1 + dm / ((1 - phi_s) * 2e-10));
+    CHECK(w.fluid.solid_mass[0] == doctest::Approx(phi_s * 1e-10).epsilon(1e-14));
+    CHECK(w.fluid.mass[0] == doctest::Approx(phi_s * 1e-10 + water).epsilon(1e-14));
+    CHECK(w.fluid.rho[0] == doctest::Approx(1000 * w.fluid.mass[0] / 1e-10).epsilon(1e-14));
+    CHECK(w.waterMass() == doctest::Approx((1 - phi_s) * 2e-10 + dm).epsilon(1e-12));
+}
+
+TEST_CASE("shape metrics: a round wall of short rest length has no necks; a pinched loop is one") {
+    // 100 beads on a circle of 30 um: bead spacing 1.88 um, so beads 3 apart are 5.7 um apart, less than
+    // 2 r0 = 6 um, yet nothing is pinched (the state of a wall contracted to 0.4 of its length).
+    World w;
+    test::resizeWall(w, 100);
+    for (std::size_t k = 0; k < 100; ++k) {
+        const double t = 2 * std::numbers::pi * static_cast<double>(k) / 100;
+        w.wall.x[k] = 30e-6 * std::cos(t);
+        w.wall.y[k] = 30e-6 * std::sin(t);
+    }
+    test::resizeFluid(w, 1, 1e-12, 1000);
+    const ShapeMetrics round = measureShape(w, 3e-6);
+    CHECK(round.necks == 0);
+    // Pinch beads 10 and 40 to 2 um apart: a neck enclosing the 30-bead side (56 um of wall >= 6 r0).
+    w.wall.x[10] = 1e-6;
+    w.wall.y[10] = 0;
+    w.wall.x[40] = -1e-6;
+    w.wall.y[40] = 0;
+    const ShapeMetrics pinched = measureShape(w, 3e-6);
+    CHECK(pinched.necks >= 1);
 }
