@@ -62,20 +62,22 @@ double solidVolumeFraction(double wet_basis, double rho_s, double rho_w) {
 }  // namespace
 
 TEST_CASE("dry_solids: the dried area follows the mass balance A/A0 = phi_s + (1 - phi_s) X/X0") {
-    // Reduced dry_solids_drying: inflate, fresh (dry matter declared), -0.15 MPa (solute fixed, h follows the
-    // mass), then -0.5 and -1.5 MPa (X/X0 ~ 0.6 and 0.2).
+    // Reduced dry_solids_drying: inflate, fresh (dry matter declared), then -0.5 and -1.5 MPa (X/X0 ~ 0.6 and
+    // 0.2), the first of them taking the -0.15 MPa stage's switches (solute fixed at the fresh water, h follows).
     Scene s = scene("dry_solids_drying");
     REQUIRE(s.stages.size() == 10);
-    s.stages = {s.stages[0], s.stages[1], s.stages[2], s.stages[5], s.stages[8]};
+    Stage minus_05 = s.stages[5];
+    minus_05.changes.insert(minus_05.changes.begin(), s.stages[2].changes.begin(), s.stages[2].changes.end());
+    s.stages = {s.stages[0], s.stages[1], minus_05, s.stages[8]};
     const Run r = run(std::move(s));
-    REQUIRE(r.records.size() == 5);
+    REQUIRE(r.records.size() == 4);
     CHECK(r.clean);
     // The declaration moves nothing and the dry matter never crosses the wall: the whole fluid mass changes
     // only by the integrated water flux (rounding ~1e-16 per step, as for the water-only cell).
     CHECK(r.max_balance <= 1e-9);
     const double phi_s = solidVolumeFraction(0.8667, 1500, 1000);  // 0.0930
     const Measurements& fresh = r.records[1].end;
-    for (std::size_t i = 3; i < r.records.size(); ++i) {
+    for (std::size_t i = 2; i < r.records.size(); ++i) {
         const StageRecord& rec = r.records[i];
         INFO(rec.label);
         CHECK(rec.steady);
@@ -103,11 +105,13 @@ TEST_CASE("turgor_law: the steady turgor follows P_T0 X/X0 and the moisture solv
     addEffect(s, "turgor_law");
     set(s, "turgor_law", "enabled", 0);
     set(s, "turgor_law", "law", 1);  // linear
-    // Fresh, -0.15 MPa (law, van 't Hoff and h switched on), -0.5 MPa.
-    s.stages = {s.stages[0], s.stages[1], s.stages[4]};
-    s.stages[1].changes.push_back({"turgor_law", "enabled", 1});
+    // Fresh, then -0.5 MPa with the -0.15 MPa stage's switches (van 't Hoff, h) and the law switched on.
+    Stage minus_05 = s.stages[4];
+    minus_05.changes.insert(minus_05.changes.begin(), s.stages[1].changes.begin(), s.stages[1].changes.end());
+    minus_05.changes.push_back({"turgor_law", "enabled", 1});
+    s.stages = {s.stages[0], minus_05};
     const Run r = run(std::move(s));
-    REQUIRE(r.records.size() == 3);
+    REQUIRE(r.records.size() == 2);
     CHECK(r.clean);
     const Measurements& fresh = r.records[0].end;
     for (std::size_t i = 1; i < r.records.size(); ++i) {
@@ -117,14 +121,14 @@ TEST_CASE("turgor_law: the steady turgor follows P_T0 X/X0 and the moisture solv
         const double x = rec.end.mass_kg / fresh.mass_kg, psi = rec.end.external_Pa;
         // Psi_e = P0 x - 300 kPa / x  ->  P0 x^2 - Psi_e x - 300 kPa = 0 (P0 = 300 kPa).
         const double p0 = 300e3, root = (psi + std::sqrt(psi * psi + 4 * p0 * 300e3)) / (2 * p0);
-        // The flux law closes to the 1 kPa steady tolerance (0.2-0.7 % of these Psi_e): 1 %.
+        // The flux law closes to the 1 kPa steady tolerance (0.2 % of this Psi_e): 1 %.
         CHECK(x == doctest::Approx(root).epsilon(0.01));
         // The controller holds the interior turgor on the law; its residual enters Psi_c directly, which the
         // steady test holds within 1 kPa of Psi_e: 1 kPa (measured 11-16 Pa).
         CHECK(std::abs(rec.end.turgor_Pa - p0 * x) <= 1e3);
     }
     // -0.5 MPa without the law is flaccid at X/X0 = 0.6; with it the cell keeps 140 kPa and holds less water.
-    CHECK(r.records[2].end.turgor_Pa > 100e3);
+    CHECK(r.records[1].end.turgor_Pa > 100e3);
 }
 
 TEST_CASE("wall_stiffening: the hoop strain at the fresh turgor follows the changed modulus") {
@@ -148,7 +152,7 @@ TEST_CASE("wall_stiffening: the hoop strain at the fresh turgor follows the chan
     CHECK(m.turgor_Pa == doctest::Approx(300e3).epsilon(0.01));
 }
 
-TEST_CASE("dry_solids declares phi_s of the content; osmotic_transport then scales only the water share") {
+TEST_CASE("dry_solids declares phi_s of the content, and osmotic_transport then scales only the water share") {
     World w;
     w.dt_s = 5e-9;
     w.height_m = 1e-4;
@@ -181,7 +185,7 @@ TEST_CASE("dry_solids declares phi_s of the content; osmotic_transport then scal
     CHECK(w.waterMass() == doctest::Approx((1 - phi_s) * 2e-10 + dm).epsilon(1e-12));
 }
 
-TEST_CASE("shape metrics: a round wall of short rest length has no necks; a pinched loop is one") {
+TEST_CASE("shape metrics: a round wall of short rest length has no necks, a pinched loop has one") {
     // 100 beads on a circle of 30 um: bead spacing 1.88 um, so beads 3 apart are 5.7 um apart, less than
     // 2 r0 = 6 um, yet nothing is pinched (the state of a wall contracted to 0.4 of its length).
     World w;
