@@ -112,7 +112,10 @@ ShapeMetrics measureShape(const World& world, double r0) {
     for (std::size_t a = 0; a < nf; ++a) s.fluid_pieces += root(parent, a) == a;
 
     // Lobes: behind each neck (beads k, l at least 3 apart along the ring, closer than 2 r0), the smaller side
-    // of the ring; count the fluid particles inside that sub-polygon. The smaller side must also be at least
+    // of the ring; count the fluid particles inside that sub-polygon. A lobe with no fluid at all is a fold of
+    // wall on wall (a pleat of a crumpled wall), not a petal: it is counted apart (empty_lobes), and whatever
+    // space it encloses beyond the contact standoff shows in the void fraction; min_lobe_particles is the
+    // fewest particles over lobes that hold fluid (MODEL §4.4's criterion is aimed at single-particle petals). The smaller side must also be at least
     // three neck widths (6 r0) long, or it cannot close a loop: a wall whose rest length has shrunk (contraction,
     // turgor_law: 3 l0 = 5.7 um < 2 r0 at l0/l0,fresh = 0.4) would otherwise count every gentle bend as a neck.
     std::vector<double> arc(nw + 1, 0.0);  // arc[i]: wall length from bead 0 to bead i [m]
@@ -138,7 +141,10 @@ ShapeMetrics measureShape(const World& world, double r0) {
             const Polygon lobe{lx, ly};
             int n = 0;
             for (std::size_t a = 0; a < nf; ++a) n += pointInPolygon(lobe, f.x[a], f.y[a]);
-            s.min_lobe_particles = std::min(s.min_lobe_particles, n);
+            if (n == 0)
+                ++s.empty_lobes;
+            else
+                s.min_lobe_particles = std::min(s.min_lobe_particles, n);
         }
     return s;
 }

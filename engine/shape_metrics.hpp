@@ -13,7 +13,9 @@ struct ShapeMetrics {
     double area_balance = 1;         // wall polygon area / (fluid area + gap layer)
     double void_fraction = 0;        // empty grid nodes inside the fluid body / nodes inside it (grid spacing Delta)
     int fluid_pieces = 1;            // connected components of the fluid at 1.5 Delta
-    int min_lobe_particles = 0;      // fewest fluid particles behind any wall neck (all particles if no neck)
+    int min_lobe_particles = 0;      // fewest fluid particles behind any wall neck that holds fluid (all if none)
+    int empty_lobes = 0;             // necks with no fluid behind them: folds of wall on wall (pleats); any open
+                                     // space such a fold encloses is counted by void_fraction
     int necks = 0;                   // wall necks: beads >= 3 apart and >= 6 r0 of wall apart on the ring, < 2 r0 apart in space
 };
 

@@ -12,9 +12,10 @@ namespace cellsim {
 const std::vector<std::string>& sweepColumns() {
     static const std::vector<std::string> c = {
         "X_over_X0",     "A_over_A0",          "Deq_over_D0",   "Dferet_over_D0",     "P_over_P0",
-        "Phull_over_P0", "fluid_area_over_A0", "void_fraction", "min_lobe_particles", "fluid_pieces",
-        "area_balance",  "turgor_Pa",          "osmotic_Pa",    "psi_ext_Pa",         "X_fixed_solute",
-        "roundness",     "elongation",         "compactness",   "steps",              "wall_s"};
+        "Phull_over_P0", "fluid_area_over_A0", "void_fraction", "min_lobe_particles", "empty_lobes",
+        "fluid_pieces",  "area_balance",       "turgor_Pa",     "osmotic_Pa",         "psi_ext_Pa",
+        "X_fixed_solute", "roundness",         "elongation",    "compactness",        "steps",
+        "wall_s"};
     return c;
 }
 
@@ -118,6 +119,8 @@ std::vector<SweepRow> sweepRows(const std::vector<CsvTable>& tables) {
             v["fluid_area_over_A0"] = val(t, r, "fluid_area_m2") / a0;
             v["void_fraction"] = val(t, r, "void_fraction");
             v["min_lobe_particles"] = val(t, r, "min_lobe_particles");
+            // Pleats (lobes with no fluid) are a newer stages.csv column; older runs read as NaN.
+            v["empty_lobes"] = t.column("empty_lobes") >= 0 ? val(t, r, "empty_lobes") : std::nan("");
             v["fluid_pieces"] = val(t, r, "fluid_pieces");
             v["area_balance"] = val(t, r, "area_balance");
             v["turgor_Pa"] = val(t, r, "turgor_Pa");

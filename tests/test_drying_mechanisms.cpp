@@ -185,7 +185,7 @@ TEST_CASE("dry_solids declares phi_s of the content, and osmotic_transport then 
     CHECK(w.waterMass() == doctest::Approx((1 - phi_s) * 2e-10 + dm).epsilon(1e-12));
 }
 
-TEST_CASE("shape metrics: a round wall of short rest length has no necks, a pinched loop has one") {
+TEST_CASE("shape metrics: a round wall of short rest length has no necks, a pinched loop has one, empty or not") {
     // 100 beads on a circle of 30 um: bead spacing 1.88 um, so beads 3 apart are 5.7 um apart, less than
     // 2 r0 = 6 um, yet nothing is pinched (the state of a wall contracted to 0.4 of its length).
     World w;
@@ -198,11 +198,22 @@ TEST_CASE("shape metrics: a round wall of short rest length has no necks, a pinc
     test::resizeFluid(w, 1, 1e-12, 1000);
     const ShapeMetrics round = measureShape(w, 3e-6);
     CHECK(round.necks == 0);
-    // Pinch beads 10 and 40 to 2 um apart: a neck enclosing the 30-bead side (56 um of wall >= 6 r0).
+    // Pinch beads 10 and 40 to 2 um apart at the centre: a neck (10, 40) enclosing the 30-bead upper side
+    // (56 um of wall >= 6 r0). Beads 8-11, 9-12, 38-41, 39-42 also become necks (5.6 um apart, the path between
+    // them runs down a 29 um spoke to the centre): thin slivers that hold no fluid.
     w.wall.x[10] = 1e-6;
     w.wall.y[10] = 0;
     w.wall.x[40] = -1e-6;
     w.wall.y[40] = 0;
-    const ShapeMetrics pinched = measureShape(w, 3e-6);
-    CHECK(pinched.necks >= 1);
+    w.fluid.x[0] = 0;
+    w.fluid.y[0] = 25e-6;  // the particle in the pinched-off side: a lobe of one particle (a petal)
+    const ShapeMetrics petal = measureShape(w, 3e-6);
+    CHECK(petal.necks == 5);
+    CHECK(petal.min_lobe_particles == 1);
+    CHECK(petal.empty_lobes == 4);
+    w.fluid.y[0] = -25e-6;  // the particle on the other side: every lobe is an empty fold (a pleat)
+    const ShapeMetrics pleat = measureShape(w, 3e-6);
+    CHECK(pleat.necks == 5);
+    CHECK(pleat.empty_lobes == 5);
+    CHECK(pleat.min_lobe_particles == 1);  // no lobe holds fluid: the count stays at all particles (1)
 }

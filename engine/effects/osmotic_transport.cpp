@@ -2,7 +2,7 @@
 //   dM/dt = rho_w Lp A_w (Psi_e - Psi_c),   Psi_c = P_T + Pi,   A_w = H sum_k l_k
 // P_T is the interior turgor (MODEL §3.4, §0.4 P1), the same quantity the outputs report.
 // Pi is constant (seed-literal, MODEL §3.5) or van 't Hoff, Pi = Pi_ref M_ref / M (fixed solute, MODEL §4.2 P2);
-// M_ref is the fluid mass at the moment the van 't Hoff law is switched on, unless given.
+// M_ref is the water mass at the moment the van 't Hoff law is switched on, unless given.
 // The mass change is spread uniformly: m_a <- s m_a and rho_a <- s rho_a with s = 1 + dM/M (MODEL §3.3), so the
 // particle volume is kinematic and added water first raises pressure. M is the water mass: with dry solids
 // (dry_solids effect) only each particle's water share w_a = m_a - s_a is scaled, w_a <- (1 + dM/M) w_a, the

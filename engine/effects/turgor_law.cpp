@@ -43,7 +43,7 @@ public:
         }
     }
     void run(Phase, World& world) override {
-        if (!enabled_ || world.step % interval_ != 0 || world.wall.size() < 3) return;
+        if (!enabled_ || world.step % interval_ != 0 || world.wall.size() < 3 || !(m_ref_kg_ > 0)) return;
         const double target = targetTurgor(world.waterMass() / m_ref_kg_);
         if (target <= 0) return;  // flaccid branch of the law: the wall is left as it is
         const double error_Pa = target - interiorTurgor(world);

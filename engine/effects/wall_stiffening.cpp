@@ -37,6 +37,7 @@ public:
 
 private:
     void update(World& world) const {
+        if (!(m_ref_kg_ > 0)) return;  // no water to refer to (a wall-only scene): the wall is left as it is
         const double x = world.waterMass() / m_ref_kg_;
         // Bounded below so a wetter-than-reference cell (x > 1) never softens the wall to nothing.
         world.wall_modulus_factor = std::max(0.05, 1.0 + beta_ * (1.0 - x));

@@ -59,7 +59,7 @@ std::string stagesCsv(const std::vector<StageRecord>& records, double height_m) 
     o.precision(17);
     o << "stage,label,start_s,end_s,wall_s,steady,fresh_reference,sweep_state," << kColumns
       << ",tension_over_PRH,spacing_m,fluid_area_m2,gap_layer_m2,area_balance,void_fraction,fluid_pieces,"
-         "min_lobe_particles,necks,circularity,roundness,elongation,compactness\n";
+         "min_lobe_particles,necks,empty_lobes,circularity,roundness,elongation,compactness\n";
     for (const auto& r : records) {
         o << r.index + 1 << ',' << '"' << r.label << '"' << ',' << r.start_s << ',' << r.end_s << ',' << r.wall_s
           << ',' << (r.steady ? 1 : 0) << ',' << (r.fresh_reference ? 1 : 0) << ',' << (r.sweep_state ? 1 : 0) << ',';
@@ -73,7 +73,7 @@ std::string stagesCsv(const std::vector<StageRecord>& records, double height_m) 
         o << ',' << (prh != 0 ? r.end.mean_tension_N / prh : 0.0);
         const ShapeMetrics& sh = r.shape;
         o << ',' << sh.spacing_m << ',' << sh.fluid_area_m2 << ',' << sh.gap_layer_m2 << ',' << sh.area_balance << ','
-          << sh.void_fraction << ',' << sh.fluid_pieces << ',' << sh.min_lobe_particles << ',' << sh.necks << ','
+          << sh.void_fraction << ',' << sh.fluid_pieces << ',' << sh.min_lobe_particles << ',' << sh.necks << ',' << sh.empty_lobes << ','
           << r.end.circularity << ',' << r.end.roundness << ',' << r.end.elongation << ',' << r.end.compactness << '\n';
     }
     return o.str();
