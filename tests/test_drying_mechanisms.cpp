@@ -77,11 +77,19 @@ TEST_CASE("dry_solids: the dried area follows the mass balance A/A0 = phi_s + (1
     CHECK(r.max_balance <= 1e-9);
     const double phi_s = solidVolumeFraction(0.8667, 1500, 1000);  // 0.0930
     const Measurements& fresh = r.records[1].end;
+    double last_a = 2, last_d = 2;
     for (std::size_t i = 2; i < r.records.size(); ++i) {
         const StageRecord& rec = r.records[i];
         INFO(rec.label);
         CHECK(rec.steady);
         const double x = rec.end.mass_kg / fresh.mass_kg, a = rec.end.area_m2 / fresh.area_m2;
+        // Monotonic shrinkage with the water; without contraction the wall keeps its length (P/P0 >= 0.97).
+        const double d = rec.end.d_eq_m / fresh.d_eq_m;
+        CHECK(a < last_a);
+        CHECK(d < last_d);
+        last_a = a;
+        last_d = d;
+        CHECK(rec.end.perimeter_m / fresh.perimeter_m >= 0.97);
         // X counts water: the fixed-solute law of P2 is unchanged (1 %, as for the water-only cell).
         CHECK(x == doctest::Approx(-300e3 / (rec.end.external_Pa - rec.end.turgor_Pa)).epsilon(0.01));
         // Mass balance of the content (flaccid, P ~ 0): A/A0 = phi_s + (1 - phi_s) X/X0, against the fresh cell
