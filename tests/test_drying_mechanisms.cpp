@@ -99,7 +99,9 @@ TEST_CASE("dry_solids: the dried area follows the mass balance A/A0 = phi_s + (1
         // so a cell whose solids leave with the water fails here.
         const double law = (phi_s + (1 - phi_s) * x) * (1 + 300e3 / 20e6);
         CHECK(std::abs(a - law) <= 0.035);
-        CHECK(a - law >= 0.0);
+        // The layer only adds area; -0.01 allows the +-1 % settling scatter of the area (MODEL §0.4 P2;
+        // measured +0.001 at X/X0 = 0.6, +0.013 at 0.2).
+        CHECK(a - law >= -0.01);
         // Sound: no voids, no lobes of a few particles, one body, wall area = fluid area + gap within 10 %.
         CHECK(rec.shape.void_fraction <= 0.05);
         CHECK(rec.shape.min_lobe_particles >= 10);
@@ -132,7 +134,7 @@ TEST_CASE("turgor_law: the steady turgor follows P_T0 X/X0 and the moisture solv
         // The flux law closes to the 1 kPa steady tolerance (0.2 % of this Psi_e): 1 %.
         CHECK(x == doctest::Approx(root).epsilon(0.01));
         // The controller holds the interior turgor on the law; its residual enters Psi_c directly, which the
-        // steady test holds within 1 kPa of Psi_e: 1 kPa (measured 11-16 Pa).
+        // steady test holds within 1 kPa of Psi_e: 1 kPa (measured 12 Pa).
         CHECK(std::abs(rec.end.turgor_Pa - p0 * x) <= 1e3);
     }
     // -0.5 MPa without the law is flaccid at X/X0 = 0.6; with it the cell keeps 140 kPa and holds less water.
