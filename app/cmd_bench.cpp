@@ -60,7 +60,7 @@ Result measure(int n_fluid, std::uint64_t steps) {
     const auto t0 = std::chrono::steady_clock::now();
     for (std::uint64_t i = 0; i < steps; ++i) {
         sim.step();
-        pairs += static_cast<double>(sim.world().fluid_pairs.count);
+        pairs += static_cast<double>(sim.activeFluidPairs());
     }
     Result r;
     r.n_fluid = static_cast<int>(sim.world().fluid.size());

@@ -91,9 +91,10 @@ void NeighbourSearch::rebuild(World& world) {
 
     const double fluid_cut = 2.0 * world.smoothing_length_m;
     const double contact_cut = std::max(world.request.contact_cutoff_m, fluid_cut);
-    if (world.request.fluid_pairs || world.request.contact_pairs) {
+    const bool fluid_list = world.request.fluid_pairs || world.request.fluid_pair_list;
+    if (fluid_list || world.request.contact_pairs) {
         // One grid of fluid particles serves both searches; cell size = the larger cutoff plus skin.
-        double cell = std::max(world.request.fluid_pairs ? fluid_cut : 0.0,
+        double cell = std::max(fluid_list ? fluid_cut : 0.0,
                                      world.request.contact_pairs ? contact_cut : 0.0) + skin_m_;
         const auto& f = world.fluid;
         double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
@@ -128,7 +129,7 @@ void NeighbourSearch::rebuild(World& world) {
         std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
         for (std::size_t a = 0; a < f.size(); ++a) cell_particles_[fill[particle_cell_[a]]++] = static_cast<std::uint32_t>(a);
     }
-    if (world.request.fluid_pairs) buildFluidPairs(world, fluid_cut + skin_m_);
+    if (fluid_list) buildFluidPairs(world, fluid_cut + skin_m_);
     if (world.request.contact_pairs) buildContactPairs(world, contact_cut + skin_m_);
     if (world.request.wall_pairs) buildWallPairs(world, world.request.wall_cutoff_m + skin_m_);
 }
@@ -171,11 +172,13 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
         }
     }
     // Size the active arrays for the whole list once per rebuild: the per-step refresh fills a prefix.
+    // Without a request for them (only the fused pair pass reads the list) they stay empty.
+    p.count = 0;
+    if (!world.request.fluid_pairs) return;
     const std::size_t n = p.list_i.size();
     for (auto* v : {&p.i, &p.j}) v->resize(n);
     for (auto* v : {&p.dx, &p.dy, &p.r2, &p.grad}) v->resize(n);
     p.w.resize(world.request.kernel_values ? n : 0);
-    p.count = 0;
 }
 
 void NeighbourSearch::buildContactPairs(World& world, double cutoff_m) {

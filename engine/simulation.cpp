@@ -57,9 +57,15 @@ Simulation::Simulation(Scene scene, SimulationOptions options)
     }
 }
 
-void Simulation::configureAll() {
+void Simulation::configureEffects() {
     world_.request = NeighbourRequest{};
+    world_.pair_terms = FluidPairTerms{};
     for (auto& e : effects_) e->configure(world_);
+    world_.pair_terms.fused = world_.pair_terms.any();
+}
+
+void Simulation::configureAll() {
+    configureEffects();
     neighbours_.forceRebuild();
 }
 
@@ -108,6 +114,15 @@ void Simulation::step() {
     std::fill(w.fx.begin(), w.fx.end(), 0.0);
     std::fill(w.fy.begin(), w.fy.end(), 0.0);
     runPhase(Phase::Density);
+    if (world_.pair_terms.fused) {
+        // The fluid pair sums of continuity, pressure and viscosity in one loop (engine/fluid_pair_pass.hpp),
+        // after the density phase has set the per-particle pressure terms; counted as forces.
+        const auto t0 = Clock::now();
+        pair_pass_.run(world_, pool_.get());
+        const double s = secondsSince(t0);
+        pair_pass_seconds_ += s;
+        phase_seconds_[static_cast<std::size_t>(Phase::Forces)] += s;
+    }
     runPhase(Phase::Forces);
     // Reactions collected on the massless virtual beads go 1/2-1/2 to their end beads (MODEL §1.3).
     const std::size_t nw = w.size();
@@ -153,8 +168,7 @@ void Simulation::serialize(StateArchive& ar) {
     if (!ar.saving()) {
         // Re-derive the effects' constants from the loaded parameters, then restore the lists' reference
         // positions (configure asks for a rebuild, which would reorder pairs and break bit-exact continuation).
-        world_.request = NeighbourRequest{};
-        for (auto& e : effects_) e->configure(world_);
+        configureEffects();
     }
     neighbours_.serialize(ar);
 }

@@ -8,10 +8,12 @@
 
 #include "engine/diagnostics.hpp"
 #include "engine/effect.hpp"
+#include "engine/fluid_pair_pass.hpp"
 #include "engine/neighbour_search.hpp"
 #include "engine/scene.hpp"
 #include "engine/snapshot.hpp"
 #include "engine/world.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace cellsim {
 
@@ -59,6 +61,10 @@ public:
     const std::vector<EffectStat>& effectStats() const { return effect_stats_; }
     const std::array<double, kPhaseCount>& phaseSeconds() const { return phase_seconds_; }
     const NeighbourSearch& neighbours() const { return neighbours_; }
+    // The fused fluid pair pass (counted in the forces phase too): its wall time [s] and last active pair count.
+    double pairPassSeconds() const { return pair_pass_seconds_; }
+    std::size_t activeFluidPairs() const { return pair_pass_.activePairs(); }
+    int threads() const { return pool_ ? pool_->threads() : 1; }
 
     // Everything that evolves: world, effect parameters and internal state, neighbour lists, counters.
     // Loading requires the same scene (names and counts are checked).
@@ -69,6 +75,7 @@ private:
     Effect* effect(const std::string& name) const;
     double followedStep() const;  // min(dt_max, safety * limit) when numerics.dt_mode = "follow_limit"
     void configureAll();
+    void configureEffects();  // every effect's configure, with fresh neighbour requests and pair terms
 
     Scene scene_;
     World world_;
@@ -79,6 +86,9 @@ private:
     std::vector<EffectStat> effect_stats_;
     std::array<double, kPhaseCount> phase_seconds_{};
     NeighbourSearch neighbours_;
+    FluidPairPass pair_pass_;
+    double pair_pass_seconds_ = 0;
+    std::unique_ptr<WorkerPool> pool_;  // null with one thread
     bool follow_limit_ = false;
     double dt_max_s_ = 0, dt_safety_ = 0.75;
     std::uint64_t follow_interval_ = 100;

@@ -46,7 +46,8 @@ struct FluidState {
 };
 
 // Fluid-fluid pairs: the Verlet list (all pairs within 2h + skin at the last rebuild) and, refreshed every
-// step, the pairs of it that are within 2h now, with the kernel evaluated at the current positions.
+// step when an effect asks for them (NeighbourRequest::fluid_pairs), the pairs of it that are within 2h now,
+// with the kernel evaluated at the current positions; otherwise the active arrays stay empty.
 struct FluidPairs {
     std::vector<std::uint32_t> list_i, list_j;   // Verlet list
     std::vector<std::uint32_t> i, j;             // active pairs (i < j), r < 2h: the first `count` entries
@@ -68,12 +69,24 @@ struct WallPairs {
 
 // What the effects of a scene need from the neighbour search (filled when effects are configured).
 struct NeighbourRequest {
-    bool fluid_pairs = false;
+    bool fluid_pairs = false;      // the active pairs with their stored geometry and kernel, refreshed every step
+    bool fluid_pair_list = false;  // only the Verlet list (the fused pair pass computes the geometry itself)
     bool contact_pairs = false;
     bool wall_pairs = false;
     bool kernel_values = false;    // W itself (not only its gradient) for every fluid pair
     double contact_cutoff_m = 0;   // fluid to wall centre (also 2h for the near-wall flag)
     double wall_cutoff_m = 0;      // wall bead to wall bead
+};
+
+// Terms of the fused fluid pair pass (engine/fluid_pair_pass.hpp), registered by the effects that own them.
+struct FluidPairTerms {
+    bool continuity = false;                 // d rho_a/dt (continuity_density, MODEL §2.7)
+    bool pressure = false;                   // symmetric pressure force (pressure, MODEL §2.6)
+    const double* pressure_coeff = nullptr;  // m_a (P_a + p_b)/rho_a^2 per particle, set by pressure every step
+    bool viscosity = false;                  // Morris laminar viscosity (morris_viscosity, MODEL §2.9)
+    double viscosity_Pa_s = 0;               // eta [Pa s]
+    bool fused = false;                      // set by the stepper: the pass sums them, the effects do not
+    bool any() const { return continuity || pressure || viscosity; }
 };
 
 struct World {
@@ -94,6 +107,7 @@ struct World {
     FluidState fluid;
 
     NeighbourRequest request;
+    FluidPairTerms pair_terms;
     FluidPairs fluid_pairs;
     ContactPairs contact_pairs;
     WallPairs wall_pairs;

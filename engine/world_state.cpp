@@ -73,7 +73,7 @@ void validateLoadedWorld(const StateArchive& ar, const World& w) {
     const std::size_t np = p.list_i.size();
     if (p.list_j.size() != np || p.i.size() != p.j.size() || p.count > p.i.size() || p.dx.size() != p.i.size() ||
         p.dy.size() != p.i.size() || p.r2.size() != p.i.size() || p.grad.size() != p.i.size() ||
-        (!p.w.empty() && p.w.size() != p.i.size()) || p.i.size() < np)
+        (!p.w.empty() && p.w.size() != p.i.size()) || (!p.i.empty() && p.i.size() < np))
         ar.fail("fluid pair arrays of different lengths");
     for (std::size_t q = 0; q < np; ++q)
         if (p.list_i[q] >= nf || p.list_j[q] >= nf) ar.fail("fluid pair index out of range");

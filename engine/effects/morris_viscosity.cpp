@@ -1,6 +1,8 @@
 // Morris, Fox & Zhu (1997) laminar viscosity (MODEL §2.9 option M):
 //   dv_a/dt = sum_b mu_b (eta_a + eta_b) (r_ab . grad_a W_ab) / (rho_a rho_b (r_ab^2 + 0.01 h^2)) v_ab
+// The pair sum is one term of the fused fluid pair pass (engine/fluid_pair_pass.cpp), which the stepper runs.
 #include "engine/effects/effects.hpp"
+#include "engine/fluid_pair_pass.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -10,25 +12,16 @@ public:
     using Effect::Effect;
     void configure(World& world) override {
         eta_Pa_s_ = params_.real("viscosity_Pa_s");
-        world.request.fluid_pairs = true;
+        world.request.fluid_pair_list = true;
+        world.pair_terms.viscosity = true;
+        world.pair_terms.viscosity_Pa_s = eta_Pa_s_;
     }
     void run(Phase, World& world) override {
-        auto& f = world.fluid;
-        const auto& p = world.fluid_pairs;
-        const double inv_h = 1.0 / world.height_m;
-        const double eps2 = 0.01 * world.smoothing_length_m * world.smoothing_length_m;
-        for (std::size_t q = 0; q < p.count; ++q) {
-            const std::uint32_t a = p.i[q], b = p.j[q];
-            // r_ab . grad_a W_ab = r^2 (dW/dr)/r  (< 0): the force opposes the relative velocity.
-            const double s = f.mass[a] * f.mass[b] * inv_h * 2.0 * eta_Pa_s_ * p.r2[q] * p.grad[q] /
-                             (f.rho_pred[a] * f.rho_pred[b] * (p.r2[q] + eps2));
-            const double fx = s * (f.vx_pred[a] - f.vx_pred[b]);
-            const double fy = s * (f.vy_pred[a] - f.vy_pred[b]);
-            f.fx[a] += fx;
-            f.fy[a] += fy;
-            f.fx[b] -= fx;
-            f.fy[b] -= fy;
-        }
+        if (world.pair_terms.fused) return;  // summed by the stepper's pair pass
+        FluidPairTerms mine;
+        mine.viscosity = true;
+        mine.viscosity_Pa_s = eta_Pa_s_;
+        sumStoredPairs(world, mine);
     }
     StepLimit stepLimit(const World& world) const override {
         // Viscous diffusion limit 0.125 h^2 / nu (MODEL §5.3).

@@ -5,9 +5,11 @@
 // only, balanced by an equal external pressure on every wall segment, so in the continuum it cancels exactly
 // while discretely it keeps the fluid in compression for tensions below p_b (no tensile instability).
 // Turgor, the flux law and all outputs keep P = K(rho/rho0 - 1).
+// The pair sum is one term of the fused fluid pair pass (engine/fluid_pair_pass.cpp), which the stepper runs.
 #include <cmath>
 
 #include "engine/effects/effects.hpp"
+#include "engine/fluid_pair_pass.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -19,7 +21,8 @@ public:
         bulk_Pa_ = params_.real("bulk_modulus_Pa");
         background_Pa_ = params_.real("background_pressure_Pa");
         world.bulk_modulus_Pa = bulk_Pa_;
-        world.request.fluid_pairs = true;
+        world.request.fluid_pair_list = true;
+        world.pair_terms.pressure = true;
     }
     void run(Phase phase, World& world) override {
         if (phase == Phase::Density) computePressure(world);
@@ -41,22 +44,14 @@ private:
             f.pressure[a] = k_over_rho0 * f.rho_pred[a] - bulk_Pa_;
             mass_p_over_rho2_[a] = f.mass[a] * (f.pressure[a] + background_Pa_) / (f.rho_pred[a] * f.rho_pred[a]);
         }
+        world.pair_terms.pressure_coeff = mass_p_over_rho2_.data();
     }
     void applyForces(World& world) const {
-        auto& f = world.fluid;
-        const auto& p = world.fluid_pairs;
-        const double inv_h = 1.0 / world.height_m;
-        const double* mp = mass_p_over_rho2_.data();
-        for (std::size_t q = 0; q < p.count; ++q) {
-            const std::uint32_t a = p.i[q], b = p.j[q];
-            // m_a mu_b ((P_a+p_b)/rho_a^2 + (P_b+p_b)/rho_b^2) = (m_b * mp_a + m_a * mp_b) / H.
-            // Force on a along r_ab; the pair force is antisymmetric, so linear momentum is exact.
-            const double s = -(f.mass[b] * mp[a] + f.mass[a] * mp[b]) * inv_h * p.grad[q];
-            const double fx = s * p.dx[q], fy = s * p.dy[q];
-            f.fx[a] += fx;
-            f.fy[a] += fy;
-            f.fx[b] -= fx;
-            f.fy[b] -= fy;
+        if (!world.pair_terms.fused) {  // otherwise summed by the stepper's pair pass
+            FluidPairTerms mine;
+            mine.pressure = true;
+            mine.pressure_coeff = mass_p_over_rho2_.data();
+            sumStoredPairs(world, mine);
         }
         if (background_Pa_ > 0.0) loadWallWithExternalPressure(world);
     }
