@@ -23,8 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // fresh_cell at N_f fluid particles; the wall and the contact scale with the fluid spacing as in
-// assets/scenes/hard/fine.toml (N_w = 100 sqrt(N_f/500); r0, r_c, f0 in proportion), dt at 90 % of the limit.
-Scene sceneAt(int n_fluid) {
+// assets/scenes/hard/fine.toml (N_w = 100 sqrt(N_f/500); r0, r_c, f0 in proportion), dt at 90 % of the limit,
+// `threads` threads inside the step.
+Scene sceneAt(int n_fluid, int threads) {
     Scene s = loadScene(resolveScene("fresh_cell"));
     const double scale = std::sqrt(n_fluid / 500.0);
     auto set = [&](const std::string& a) { applyOverride(s, a); };
@@ -42,20 +43,23 @@ Scene sceneAt(int n_fluid) {
     set("wall_fluid_contact.strength_N=" + num(6e-5 / scale));
     set("numerics.dt_mode=follow_limit");
     set("numerics.dt_safety=0.9");
+    set("numerics.threads=" + std::to_string(threads));
     return s;
 }
 
 struct Result {
-    int n_fluid = 0;
+    int n_fluid = 0, threads = 1;
     std::uint64_t steps = 0;
-    double wall_s = 0, pairs = 0;
+    double wall_s = 0, pairs = 0, pair_pass_s = 0;
+    double worker_lane_share = 0;  // lanes of the pair pass the worker thread ran (the caller ran the rest)
     std::array<double, kPhaseCount> phase_s{};
 };
 
-Result measure(int n_fluid, std::uint64_t steps) {
-    Simulation sim(sceneAt(n_fluid));
+Result measure(int n_fluid, int threads, std::uint64_t steps) {
+    Simulation sim(sceneAt(n_fluid, threads));
     sim.run(200);  // past the first neighbour build and the start transient of the lists
     const auto phases0 = sim.phaseSeconds();
+    const double pair_pass0 = sim.pairPassSeconds();
     double pairs = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (std::uint64_t i = 0; i < steps; ++i) {
@@ -64,7 +68,11 @@ Result measure(int n_fluid, std::uint64_t steps) {
     }
     Result r;
     r.n_fluid = static_cast<int>(sim.world().fluid.size());
+    r.threads = sim.threads();
     r.steps = steps;
+    r.pair_pass_s = sim.pairPassSeconds() - pair_pass0;
+    if (const WorkerPool* pool = sim.pool(); pool && pool->lanesRun() > 0)
+        r.worker_lane_share = static_cast<double>(pool->lanesRunByWorkers()) / static_cast<double>(pool->lanesRun());
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.pairs = pairs / static_cast<double>(steps);
     for (int p = 0; p < kPhaseCount; ++p) r.phase_s[p] = sim.phaseSeconds()[p] - phases0[p];
@@ -76,28 +84,38 @@ int throughput(bool quick, const std::string& out) {
     fs::create_directories(out, ec);
     if (ec || !fs::is_directory(out)) throw InputError("--out " + out + ": cannot create directory");
     std::ostringstream csv;
-    csv << "n_fluid,threads,particle_steps_per_s,ns_per_pair,steps,wall_s,fluid_pairs";
+    csv << "n_fluid,threads,particle_steps_per_s,ns_per_pair,steps,wall_s,fluid_pairs,speedup";
     for (int p = 0; p < kPhaseCount; ++p) csv << ",share_" << phaseName(static_cast<Phase>(p));
-    csv << '\n';
-    std::printf("%8s %8s %14s %12s %8s  phase shares (predict neighbours density forces integrate transport)\n",
-                "n_fluid", "threads", "part-steps/s", "ns/pair", "steps");
+    csv << ",share_pair_pass,worker_lane_share\n";
+    std::printf("%8s %8s %14s %9s %8s %8s  phase shares: predict neighbours density forces integrate transport "
+                "(pair pass, part of forces)\n",
+                "n_fluid", "threads", "part-steps/s", "ns/pair", "steps", "speedup");
     const std::vector<std::pair<int, std::uint64_t>> runs =
         quick ? std::vector<std::pair<int, std::uint64_t>>{{500, 1000}, {2000, 200}}
               : std::vector<std::pair<int, std::uint64_t>>{{500, 5000}, {2000, 1500}, {8000, 400}};
     for (const auto& [n, steps] : runs) {
-        const Result r = measure(n, steps);
-        const double pps = r.n_fluid * static_cast<double>(r.steps) / r.wall_s;
-        const double ns_pair = r.wall_s / (static_cast<double>(r.steps) * r.pairs) * 1e9;
-        double total = 0;
-        for (double s : r.phase_s) total += s;
-        csv << r.n_fluid << ",1," << pps << ',' << ns_pair << ',' << r.steps << ',' << r.wall_s << ',' << r.pairs;
-        std::printf("%8d %8d %14.4g %12.3g %8llu  ", r.n_fluid, 1, pps, ns_pair, static_cast<unsigned long long>(r.steps));
-        for (double s : r.phase_s) {
-            csv << ',' << s / total;
-            std::printf(" %5.1f%%", 100 * s / total);
+        double one_thread_pps = 0;
+        for (int threads : {1, 2}) {
+            const Result r = measure(n, threads, steps);
+            const double pps = r.n_fluid * static_cast<double>(r.steps) / r.wall_s;
+            if (threads == 1) one_thread_pps = pps;
+            const double speedup = pps / one_thread_pps;
+            const double ns_pair = r.wall_s / (static_cast<double>(r.steps) * r.pairs) * 1e9;
+            double total = 0;
+            for (double s : r.phase_s) total += s;
+            csv << r.n_fluid << ',' << r.threads << ',' << pps << ',' << ns_pair << ',' << r.steps << ',' << r.wall_s
+                << ',' << r.pairs << ',' << speedup;
+            std::printf("%8d %8d %14.4g %9.3g %8llu %8.2f  ", r.n_fluid, r.threads, pps, ns_pair,
+                        static_cast<unsigned long long>(r.steps), speedup);
+            for (double s : r.phase_s) {
+                csv << ',' << s / total;
+                std::printf(" %5.1f%%", 100 * s / total);
+            }
+            csv << ',' << r.pair_pass_s / total << ',' << r.worker_lane_share << '\n';
+            std::printf("  (%4.1f%%)", 100 * r.pair_pass_s / total);
+            if (r.threads > 1) std::printf("  worker ran %.0f%% of the lanes", 100 * r.worker_lane_share);
+            std::printf("\n");
         }
-        csv << '\n';
-        std::printf("\n");
     }
     writeFileAtomic((fs::path(out) / "throughput.csv").string(), csv.str());
     std::printf("wrote %s\n", (fs::path(out) / "throughput.csv").c_str());

@@ -258,7 +258,10 @@ int sweep(const SweepArgs& a) {
     }
     if (a.scene.empty()) throw InputError("--scene FILE is required (except with --merge)");
     const Scene scene = loadScene(resolveScene(a.scene));
-    const std::vector<Scene> scenes = stateScenes(scene);
+    std::vector<Scene> scenes = stateScenes(scene);
+    // States already run in parallel on --jobs threads: one thread inside each step, or they oversubscribe.
+    if (a.jobs > 1 && scenes.size() > 1)
+        for (auto& s : scenes) applyOverride(s, "numerics.threads=1");
     for (const auto& s : scenes) Simulation check{Scene(s)};  // every state's input is valid before any runs
     if (!a.emit_jobs.empty()) {
         std::ostringstream o;

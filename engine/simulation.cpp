@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "engine/input_error.hpp"
 #include "engine/setup.hpp"
@@ -14,6 +15,16 @@ namespace cellsim {
 namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// numerics.threads = 0: two threads from this many fluid particles on. Below it the wake-up and the idle
+// second core cost more than half the pair pass saves (cellsim bench throughput, docs/performance.md).
+constexpr std::size_t kAutoThreadsMinFluid = 4000;
+
+int threadsFor(int requested, std::size_t n_fluid) {
+    if (requested > 0) return requested;
+    const unsigned cores = std::thread::hardware_concurrency();
+    return (n_fluid >= kAutoThreadsMinFluid && cores >= 2) ? 2 : 1;
+}
 
 std::string formatLimits(const StepBudget& b) {
     std::ostringstream o;
@@ -45,6 +56,8 @@ Simulation::Simulation(Scene scene, SimulationOptions options)
     dt_max_s_ = num.real("dt_s");
     dt_safety_ = num.real("dt_safety");
     follow_interval_ = static_cast<std::uint64_t>(num.integer("sample_interval_steps"));
+    if (const int threads = threadsFor(num.integer("threads"), world_.fluid.size()); threads > 1)
+        pool_ = std::make_unique<WorkerPool>(threads);
     if (follow_limit_) world_.dt_s = world_.dt_prev_s = followedStep();
     const StepBudget b = stepBudget();
     if (world_.dt_s > b.limit_s && !options_.allow_unstable_dt) {

@@ -65,6 +65,7 @@ public:
     double pairPassSeconds() const { return pair_pass_seconds_; }
     std::size_t activeFluidPairs() const { return pair_pass_.activePairs(); }
     int threads() const { return pool_ ? pool_->threads() : 1; }
+    const WorkerPool* pool() const { return pool_.get(); }
 
     // Everything that evolves: world, effect parameters and internal state, neighbour lists, counters.
     // Loading requires the same scene (names and counts are checked).

@@ -3,69 +3,87 @@
 namespace cellsim {
 
 namespace {
-// Spin this many polls before sleeping in the kernel: the gap between two parallel loops of a step is a few
-// microseconds, shorter than a futex wake-up, while a worker idle for longer (between runs) must not burn a
-// core the machine shares.
-constexpr int kSpinPolls = 20000;
+// Polls before sleeping in the kernel (a few microseconds): long enough to catch the next loop of a step
+// without a futex wake-up, short enough not to take a core from the thread doing the serial part of the
+// step when the machine is shared (oversubscribed cores made longer spins slower, docs/performance.md).
+constexpr int kSpinPolls = 1000;
 
 inline void relax() {
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
 #endif
 }
+
+constexpr std::uint32_t generationOf(std::uint64_t c) { return static_cast<std::uint32_t>(c >> 32); }
+constexpr std::uint32_t laneOf(std::uint64_t c) { return static_cast<std::uint32_t>(c); }
 }  // namespace
 
 WorkerPool::WorkerPool(int threads) {
-    for (int id = 1; id < threads; ++id) workers_.emplace_back([this, id] { workerLoop(id); });
+    for (int id = 1; id < threads; ++id) workers_.emplace_back([this] { workerLoop(); });
 }
 
 WorkerPool::~WorkerPool() {
     stop_.store(true, std::memory_order_relaxed);
-    generation_.fetch_add(1, std::memory_order_release);
-    generation_.notify_all();
+    claim_.fetch_add(std::uint64_t{1} << 32, std::memory_order_release);
+    claim_.notify_all();
     for (auto& t : workers_) t.join();
 }
 
+bool WorkerPool::claimAndRun(std::uint32_t generation, bool worker) {
+    std::uint64_t c = claim_.load(std::memory_order_acquire);
+    for (;;) {
+        if (generationOf(c) != generation || laneOf(c) >= static_cast<std::uint32_t>(lanes_)) return false;
+        if (claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel, std::memory_order_acquire)) break;
+    }
+    // The lane is ours and its run() cannot finish before we report it, so fn_ and ctx_ are that run's.
+    fn_(ctx_, static_cast<int>(laneOf(c)));
+    if (worker) worker_lanes_.fetch_add(1, std::memory_order_relaxed);
+    if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == lanes_) done_.notify_one();
+    return true;
+}
+
 void WorkerPool::runRaw(int lanes, LaneFn fn, void* ctx) {
-    const int nthreads = threads();
-    if (nthreads == 1 || lanes <= 1) {
+    if (workers_.empty() || lanes <= 1) {
         for (int lane = 0; lane < lanes; ++lane) fn(ctx, lane);
         return;
     }
     fn_ = fn;
     ctx_ = ctx;
     lanes_ = lanes;
-    pending_.store(nthreads - 1, std::memory_order_relaxed);
-    generation_.fetch_add(1, std::memory_order_release);  // publishes fn_, ctx_, lanes_
-    generation_.notify_all();
-    for (int lane = 0; lane < lanes; lane += nthreads) fn(ctx, lane);
-    for (int polls = 0; pending_.load(std::memory_order_acquire) != 0; ++polls) {
+    done_.store(0, std::memory_order_relaxed);
+    const std::uint32_t generation = generationOf(claim_.load(std::memory_order_relaxed)) + 1;
+    claim_.store(static_cast<std::uint64_t>(generation) << 32, std::memory_order_release);  // publishes fn_ ...
+    claim_.notify_all();
+    lanes_run_.fetch_add(static_cast<std::uint64_t>(lanes), std::memory_order_relaxed);
+    while (claimAndRun(generation, false)) {
+    }
+    for (int polls = 0;; ++polls) {
+        const int d = done_.load(std::memory_order_acquire);
+        if (d == lanes) return;
         if (polls < kSpinPolls) {
             relax();
         } else {
-            const int left = pending_.load(std::memory_order_acquire);
-            if (left != 0) pending_.wait(left, std::memory_order_acquire);
+            done_.wait(d, std::memory_order_acquire);
         }
     }
 }
 
-void WorkerPool::workerLoop(int id) {
+void WorkerPool::workerLoop() {
     std::uint32_t seen = 0;
     for (;;) {
-        std::uint32_t now = generation_.load(std::memory_order_acquire);
-        for (int polls = 0; now == seen; ++polls) {
+        std::uint64_t c = claim_.load(std::memory_order_acquire);
+        for (int polls = 0; generationOf(c) == seen; ++polls) {
             if (polls < kSpinPolls) {
                 relax();
             } else {
-                generation_.wait(seen, std::memory_order_acquire);
+                claim_.wait(c, std::memory_order_acquire);
             }
-            now = generation_.load(std::memory_order_acquire);
+            c = claim_.load(std::memory_order_acquire);
         }
-        seen = now;
+        seen = generationOf(c);
         if (stop_.load(std::memory_order_relaxed)) return;
-        const int nthreads = threads();
-        for (int lane = id; lane < lanes_; lane += nthreads) fn_(ctx_, lane);
-        if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
+        while (claimAndRun(seen, true)) {
+        }
     }
 }
 

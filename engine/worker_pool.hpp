@@ -1,9 +1,10 @@
 #pragma once
 // A persistent pool of worker threads for the data-parallel loops of one step: the threads are started once
 // with the simulation, so a step pays a wake-up, never a thread start or an allocation.
-// run(lanes, fn) calls fn(lane) for every lane in [0, lanes) and returns when all are done. Lanes are dealt
-// out statically (thread t takes lanes t, t + T, ...); callers give every lane its own outputs and reduce
-// them in lane order, so which thread ran a lane never changes a result (docs/determinism.md).
+// run(lanes, fn) calls fn(lane) once for every lane in [0, lanes) and returns when all are done. Lanes are
+// claimed dynamically (the caller takes part), so a worker the machine has not scheduled yet costs nothing:
+// the caller runs its lane too. Callers give every lane its own outputs and reduce them in lane order, so which
+// thread ran a lane never changes a result (docs/determinism.md).
 #include <atomic>
 #include <cstdint>
 #include <thread>
@@ -19,6 +20,9 @@ public:
     WorkerPool& operator=(const WorkerPool&) = delete;
 
     int threads() const { return static_cast<int>(workers_.size()) + 1; }
+    // Lanes run so far in all, and by the workers (the rest the caller ran itself): how much the pool helped.
+    std::uint64_t lanesRun() const { return lanes_run_.load(std::memory_order_relaxed); }
+    std::uint64_t lanesRunByWorkers() const { return worker_lanes_.load(std::memory_order_relaxed); }
 
     template <class F>
     void run(int lanes, F& fn) {
@@ -28,12 +32,16 @@ public:
 private:
     using LaneFn = void (*)(void*, int);
     void runRaw(int lanes, LaneFn fn, void* ctx);
-    void workerLoop(int id);
+    void workerLoop();
+    bool claimAndRun(std::uint32_t generation, bool worker);  // runs one lane of that run(); false if none left
 
     std::vector<std::thread> workers_;
-    std::atomic<std::uint32_t> generation_{0};  // bumped once per run(); workers wait for it to change
-    std::atomic<int> pending_{0};               // workers still busy with the current run()
+    // Generation of the current run() in the high 32 bits, next unclaimed lane in the low 32: a worker that
+    // wakes late cannot claim a lane of a later run() with the function of an earlier one.
+    std::atomic<std::uint64_t> claim_{0};
+    std::atomic<int> done_{0};  // lanes finished in the current run()
     std::atomic<bool> stop_{false};
+    std::atomic<std::uint64_t> lanes_run_{0}, worker_lanes_{0};
     LaneFn fn_ = nullptr;
     void* ctx_ = nullptr;
     int lanes_ = 0;

@@ -105,3 +105,20 @@ TEST_CASE("determinism: the same scene in 1 thread and in 2 concurrent threads g
     CHECK(a == alone);
     CHECK(b == alone);
 }
+
+TEST_CASE("determinism: threads inside a step (numerics.threads = 1, 2, 3) give one state hash") {
+    // The fused pair pass cuts the pair list into fixed lanes with their own accumulators, reduced in lane
+    // order, so the thread count decides only who sums a lane (engine/fluid_pair_pass.hpp).
+    auto hashWith = [](int threads) {
+        Scene s = freshScene();
+        applyOverride(s, "numerics.threads=" + std::to_string(threads));
+        Runner r(std::move(s));
+        REQUIRE(r.sim().threads() == threads);
+        runTo(r, 10e-6);
+        REQUIRE(r.sim().world().step > 1000);
+        return r.sim().stateHash();
+    };
+    const std::uint64_t one = hashWith(1);
+    CHECK(hashWith(2) == one);
+    CHECK(hashWith(3) == one);
+}
