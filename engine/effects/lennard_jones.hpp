@@ -5,9 +5,12 @@
 
 namespace cellsim::effects {
 
+// s^p by repeated squaring: s^12 in 5 multiplications with a dependency chain of 4, not 12 (the contact
+// loop's cost was this chain).
 inline double integerPower(double s, int p) {
     double r = 1.0;
-    for (int i = 0; i < p; ++i) r *= s;
+    for (double b = s; p > 0; p >>= 1, b *= b)
+        if (p & 1) r *= b;
     return r;
 }
 
@@ -27,20 +30,22 @@ inline double ljShapeSlope(double s, int p1, int p2) {
 class BoundedLennardJones {
 public:
     BoundedLennardJones(double r0_m, int p1, int p2, double shift, double s_lin)
-        : r0_m_(r0_m), p1_(p1), p2_(p2), shift_(shift), s_lin_(s_lin) {
+        : r0_m_(r0_m), inv_r0_(1.0 / r0_m), p1_(p1), p2_(p2), shift_(shift), s_lin_(s_lin) {
         if (s_lin_ > 0) {
             phi_lin_ = ljShape(1.0 / s_lin_, p1_, p2_) - shift_;
             slope_lin_ = ljShapeSlope(s_lin_, p1_, p2_);
         }
     }
-    double forceOverF0(double r_m) const {
-        const double s = r_m / r0_m_;
+    double forceOverF0(double r_m) const { return forceOverF0(r_m, 1.0 / r_m); }
+    // The same with 1/r given (the caller needs it for the unit vector: one division per pair).
+    double forceOverF0(double r_m, double inv_r) const {
+        const double s = r_m * inv_r0_;
         if (s < s_lin_) return phi_lin_ + slope_lin_ * (s_lin_ - s);
-        return ljShape(r0_m_ / r_m, p1_, p2_) - shift_;
+        return ljShape(r0_m_ * inv_r, p1_, p2_) - shift_;
     }
 
 private:
-    double r0_m_;
+    double r0_m_, inv_r0_;
     int p1_, p2_;
     double shift_, s_lin_, phi_lin_ = 0, slope_lin_ = 0;
 };

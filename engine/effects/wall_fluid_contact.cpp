@@ -43,9 +43,9 @@ public:
             const double dx = f.x[a] - cx, dy = f.y[a] - cy;
             const double r2 = dx * dx + dy * dy;
             if (r2 >= rc2 || r2 == 0.0) continue;
-            const double r = std::sqrt(r2);
-            const double mag = f0_N_ * law_.forceOverF0(r);
-            const double fx = mag * dx / r, fy = mag * dy / r;
+            const double r = std::sqrt(r2), inv_r = 1.0 / r;
+            const double mag = f0_N_ * law_.forceOverF0(r, inv_r);
+            const double fx = mag * dx * inv_r, fy = mag * dy * inv_r;
             f.fx[a] += fx;
             f.fy[a] += fy;
             if (is_bead) {
