@@ -24,7 +24,7 @@ const std::vector<EffectInfo>& effectRegistry() {
         effects::wallBendingInfo(),       effects::wallWallRepulsionInfo(), effects::settlingDampingInfo(),
         effects::leapfrogInfo(),          effects::xsphInfo(),           effects::osmoticTransportInfo(),
         effects::smoothingRescaleInfo(),  effects::wallContractionInfo(),
-        effects::shepardDensityInfo(),
+        effects::shepardDensityInfo(),    effects::wallMassScalingInfo(),
     };
     return table;
 }

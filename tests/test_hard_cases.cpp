@@ -108,7 +108,9 @@ TEST_CASE("hard: dt at 200 % of the limit, forced past the guard, is caught with
     namespace fs = std::filesystem;
     const fs::path out = fs::temp_directory_path() / "cellsim_unstable_test";
     fs::remove_all(out);
+    // The seed's wall mass and a fixed step, so that 1.318e-8 s is twice the wall chain limit (6.59e-9 s).
     const std::string cmd = std::string(CELLSIM_BINARY) + " run --scene fresh_cell --until 100e-6 --allow-unstable-dt " +
+                            "--param numerics.dt_mode=fixed --param wall_mass_scaling.factor=1 " +
                             "--param numerics.dt_s=1.318e-8 --out " + out.string() + " > " + (out.string() + ".log") +
                             " 2>&1";
     const int status = std::system(cmd.c_str());

@@ -100,3 +100,48 @@ TEST_CASE("hoop_validation: mean wall tension against P R H has slope 1 over -50
     CHECK(r.max_balance <= 1e-9);
     CHECK(r.max_outside == 0);
 }
+
+TEST_CASE("steady-state accelerators: damping, adaptive dt and wall mass scaling keep the plain run's steady area and turgor") {
+    // The plain physical run: no settling damping, the scene's wall mass, the seed's fixed 5e-9 s (MODEL §0.4 P9:
+    // the strict §6.3 test is met only after ~200 us undamped). Each accelerator alone, and all of them as
+    // fresh_cell ships, must end at the same steady state within the performance issue's 0.5 %: the
+    // equilibrium is a force balance with no mass or damping in it, so what is left is the settling scatter.
+    struct End {
+        Measurements m;
+        std::uint64_t steps = 0;
+    };
+    auto steadyEnd = [](const std::vector<std::string>& overrides) {
+        Scene scene = loadScene(std::string(CELLSIM_SCENE_DIR) + "/fresh_cell.toml");
+        for (const auto& o : overrides) applyOverride(scene, o);
+        Simulation sim(std::move(scene));
+        Protocol protocol(sim);
+        while (protocol.advance()) {
+        }
+        REQUIRE(protocol.records().size() == 1);
+        REQUIRE(protocol.records()[0].steady);
+        return End{protocol.records()[0].end, sim.world().step};
+    };
+    const std::vector<std::string> no_damping = {"settling_damping.rate_per_s=0"};
+    const std::vector<std::string> no_mass = {"wall_mass_scaling.factor=1"};
+    const std::vector<std::string> fixed_dt = {"numerics.dt_mode=fixed", "numerics.dt_s=5e-9"};
+    auto join = [](std::initializer_list<std::vector<std::string>> parts) {
+        std::vector<std::string> all;
+        for (const auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+        return all;
+    };
+    const End plain = steadyEnd(join({no_damping, no_mass, fixed_dt}));
+    const std::vector<std::pair<std::string, End>> runs = {
+        {"settling damping", steadyEnd(join({no_mass, fixed_dt}))},
+        {"adaptive dt", steadyEnd(join({no_damping, no_mass}))},
+        {"wall mass scaling (with adaptive dt)", steadyEnd(no_damping)},
+        {"all (fresh_cell as shipped)", steadyEnd({})},
+    };
+    for (const auto& [what, e] : runs) {
+        MESSAGE(what, ": ", e.steps, " steps (plain ", plain.steps, "), area ", e.m.area_m2 / plain.m.area_m2 - 1,
+                ", turgor ", e.m.turgor_Pa / plain.m.turgor_Pa - 1);
+        CHECK_MESSAGE(e.m.area_m2 == doctest::Approx(plain.m.area_m2).epsilon(0.005), what);
+        CHECK_MESSAGE(e.m.turgor_Pa == doctest::Approx(plain.m.turgor_Pa).epsilon(0.005), what);
+    }
+    // The point of them: the shipped scene needs well under half the plain run's steps.
+    CHECK(runs.back().second.steps < plain.steps / 2);
+}

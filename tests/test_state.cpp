@@ -114,7 +114,7 @@ TEST_CASE("determinism: threads inside a step (numerics.threads = 1, 2, 3) give 
         applyOverride(s, "numerics.threads=" + std::to_string(threads));
         Runner r(std::move(s));
         REQUIRE(r.sim().threads() == threads);
-        runTo(r, 10e-6);
+        runTo(r, 20e-6);
         REQUIRE(r.sim().world().step > 1000);
         return r.sim().stateHash();
     };

@@ -13,6 +13,7 @@ EffectInfo wallDashpotInfo();         // wall_dashpot.cpp         MODEL §2.2
 EffectInfo wallBendingInfo();         // wall_bending.cpp         MODEL §2.3
 EffectInfo wallWallRepulsionInfo();   // wall_wall_repulsion.cpp  MODEL §2.5
 EffectInfo settlingDampingInfo();     // settling_damping.cpp     MODEL §0.4 P9
+EffectInfo wallMassScalingInfo();     // wall_mass_scaling.cpp    MODEL §5.3, §0.4 P9
 EffectInfo leapfrogInfo();            // leapfrog.cpp             MODEL §5.1
 EffectInfo xsphInfo();                // xsph.cpp                 MODEL §2.10, §0.4 P7
 EffectInfo osmoticTransportInfo();    // osmotic_transport.cpp    MODEL §3, §0.4 P1
