@@ -53,6 +53,7 @@ struct Result {
     double wall_s = 0, pairs = 0, pair_pass_s = 0;
     double worker_lane_share = 0;  // lanes of the pair pass the worker thread ran (the caller ran the rest)
     std::array<double, kPhaseCount> phase_s{};
+    std::vector<std::pair<std::string, double>> effect_s;  // wall time inside each effect [s]
 };
 
 Result measure(int n_fluid, int threads, std::uint64_t steps) {
@@ -60,6 +61,8 @@ Result measure(int n_fluid, int threads, std::uint64_t steps) {
     sim.run(200);  // past the first neighbour build and the start transient of the lists
     const auto phases0 = sim.phaseSeconds();
     const double pair_pass0 = sim.pairPassSeconds();
+    std::vector<double> effect0;
+    for (const auto& e : sim.effectStats()) effect0.push_back(e.seconds);
     double pairs = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (std::uint64_t i = 0; i < steps; ++i) {
@@ -76,6 +79,8 @@ Result measure(int n_fluid, int threads, std::uint64_t steps) {
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.pairs = pairs / static_cast<double>(steps);
     for (int p = 0; p < kPhaseCount; ++p) r.phase_s[p] = sim.phaseSeconds()[p] - phases0[p];
+    for (std::size_t i = 0; i < sim.effectStats().size(); ++i)
+        r.effect_s.emplace_back(sim.effectStats()[i].name, sim.effectStats()[i].seconds - effect0[i]);
     return r;
 }
 
@@ -115,6 +120,15 @@ int throughput(bool quick, const std::string& out) {
             std::printf("  (%4.1f%%)", 100 * r.pair_pass_s / total);
             if (r.threads > 1) std::printf("  worker ran %.0f%% of the lanes", 100 * r.worker_lane_share);
             std::printf("\n");
+            if (threads == 1) {  // where the time goes, per step
+                const double per_step_us = 1e6 / static_cast<double>(r.steps);
+                std::printf("%8s us/step: total %.1f, neighbours %.1f, pair pass %.1f", "", r.wall_s * per_step_us,
+                            r.phase_s[static_cast<std::size_t>(Phase::Neighbours)] * per_step_us,
+                            r.pair_pass_s * per_step_us);
+                for (const auto& [name, s] : r.effect_s)
+                    if (s * per_step_us >= 0.05) std::printf(", %s %.1f", name.c_str(), s * per_step_us);
+                std::printf("\n");
+            }
         }
     }
     writeFileAtomic((fs::path(out) / "throughput.csv").string(), csv.str());
