@@ -22,7 +22,7 @@ public:
         interval_ = static_cast<std::uint64_t>(params_.integer("interval_steps"));
         enabled_ = params_.boolean("enabled");
         if (!enabled_) captured_ = false;  // re-enabling takes a new reference
-        world.request.fluid_pairs = true;
+        world.request.fluid_pair_list = true;  // the Verlet list only: the sums below compute their distances
     }
     void run(Phase, World& world) override {
         if (!enabled_ || world.fluid.size() == 0 || world.step % interval_ != 0) return;
