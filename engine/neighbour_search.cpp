@@ -130,7 +130,8 @@ void NeighbourSearch::rebuild(World& world) {
         for (std::size_t a = 0; a < f.size(); ++a) cell_particles_[fill[particle_cell_[a]]++] = static_cast<std::uint32_t>(a);
     }
     if (fluid_list) buildFluidPairs(world, fluid_cut + skin_m_);
-    if (world.request.contact_pairs) buildContactPairs(world, contact_cut + skin_m_);
+    if (world.request.contact_pairs)
+        buildContactPairs(world, contact_cut + skin_m_, world.request.contact_cutoff_m + skin_m_);
     if (world.request.wall_pairs) buildWallPairs(world, world.request.wall_cutoff_m + skin_m_);
 }
 
@@ -181,12 +182,15 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
     p.w.resize(world.request.kernel_values ? n : 0);
 }
 
-void NeighbourSearch::buildContactPairs(World& world, double cutoff_m) {
+void NeighbourSearch::buildContactPairs(World& world, double cutoff_m, double force_cutoff_m) {
     const auto& f = world.fluid;
     auto& p = world.contact_pairs;
     p.fluid.clear();
     p.centre.clear();
+    near_only_fluid_.clear();
+    near_only_centre_.clear();
     const double c2 = cutoff_m * cutoff_m;
+    const double force2 = std::min(force_cutoff_m, cutoff_m) * std::min(force_cutoff_m, cutoff_m);
     const std::size_t nw = world.wall.size();
     for (std::size_t c = 0; c < 2 * nw; ++c) {
         const double cxm = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
@@ -203,14 +207,23 @@ void NeighbourSearch::buildContactPairs(World& world, double cutoff_m) {
                 for (std::uint32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) {
                     const std::uint32_t a = cell_particles_[t];
                     const double dx = f.x[a] - cxm, dy = f.y[a] - cym;
-                    if (dx * dx + dy * dy < c2) {
+                    const double d2 = dx * dx + dy * dy;
+                    if (d2 < force2) {
                         p.fluid.push_back(a);
                         p.centre.push_back(static_cast<std::uint32_t>(c));
+                    } else if (d2 < c2) {
+                        near_only_fluid_.push_back(a);
+                        near_only_centre_.push_back(static_cast<std::uint32_t>(c));
                     }
                 }
             }
         }
     }
+    // The contact force loops over the first part only: with r_c = 6 um and 2h = 13.6 um (fresh_cell) it is
+    // about a quarter of the list.
+    p.force_count = p.fluid.size();
+    p.fluid.insert(p.fluid.end(), near_only_fluid_.begin(), near_only_fluid_.end());
+    p.centre.insert(p.centre.end(), near_only_centre_.begin(), near_only_centre_.end());
 }
 
 void NeighbourSearch::buildWallPairs(World& world, double cutoff_m) {
@@ -289,6 +302,7 @@ void NeighbourSearch::refreshNearWall(World& world) const {
     const auto& p = world.contact_pairs;
     for (std::size_t q = 0; q < p.fluid.size(); ++q) {
         const std::uint32_t a = p.fluid[q], c = p.centre[q];
+        if (f.near_wall[a]) continue;  // already flagged by a nearer centre: most pairs near the wall
         const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
         const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
         const double dx = f.x[a] - cx, dy = f.y[a] - cy;

@@ -36,7 +36,7 @@ private:
     void rebuild(World& world);
     bool movedTooFar(const World& world) const;
     void buildFluidPairs(World& world, double cutoff_m);
-    void buildContactPairs(World& world, double cutoff_m);
+    void buildContactPairs(World& world, double cutoff_m, double force_cutoff_m);
     void buildWallPairs(World& world, double cutoff_m);
     void refreshFluidPairs(World& world) const;
     void refreshNearWall(World& world) const;
@@ -51,6 +51,7 @@ private:
     double grid_x0_ = 0, grid_y0_ = 0, cell_m_ = 0;
     int nx_ = 0, ny_ = 0;
     std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
+    std::vector<std::uint32_t> near_only_fluid_, near_only_centre_;  // contact pairs beyond the force cutoff
 };
 
 // Recomputes virtual bead positions and velocities (midpoints of the segments, MODEL §1.3) from v*.

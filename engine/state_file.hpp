@@ -9,7 +9,7 @@
 
 namespace cellsim {
 
-constexpr std::uint32_t kStateFormatVersion = 1;
+constexpr std::uint32_t kStateFormatVersion = 2;  // 2: contact pairs carry their force-cutoff split
 
 // The serialized payload of a run: simulation, protocol and health record (what follows a state file's header).
 std::vector<std::uint8_t> captureState(Simulation& sim, Protocol& protocol, HealthRecord& health);

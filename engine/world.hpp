@@ -58,8 +58,13 @@ struct FluidPairs {
 };
 
 // Fluid particle to wall centre pairs; centre c < N_w is wall bead c, c >= N_w is virtual bead c - N_w.
+// The list holds every pair within max(contact cutoff, 2h) + skin at the last rebuild (2h for the near-wall
+// flags); the first force_count of them were within the contact cutoff + skin, the only ones the contact force
+// can reach before the next rebuild (all of them when the list is made by hand).
 struct ContactPairs {
     std::vector<std::uint32_t> fluid, centre;
+    std::uint64_t force_count = ~std::uint64_t{0};
+    std::size_t forcePairs() const { return force_count < fluid.size() ? force_count : fluid.size(); }
 };
 
 // Non-bonded wall bead pairs (|k - l| >= 2 along the ring).

@@ -38,6 +38,7 @@ void serialize(StateArchive& ar, World& w) {
     for (auto* a : {&p.dx, &p.dy, &p.r2, &p.w, &p.grad}) ar.io(*a);
     ar.io(w.contact_pairs.fluid);
     ar.io(w.contact_pairs.centre);
+    ar.io(w.contact_pairs.force_count);
     ar.io(w.wall_pairs.k);
     ar.io(w.wall_pairs.l);
 

@@ -35,7 +35,9 @@ public:
         const auto& p = world.contact_pairs;
         const std::size_t nw = w.size();
         const double rc2 = rc_m_ * rc_m_;
-        for (std::size_t q = 0; q < p.fluid.size(); ++q) {
+        // Only the pairs that were within r_c + skin at the rebuild can be within r_c now.
+        const std::size_t n = p.forcePairs();
+        for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t a = p.fluid[q], c = p.centre[q];
             const bool is_bead = c < nw;
             const double cx = is_bead ? w.x[c] : v.x[c - nw];
