@@ -1,7 +1,7 @@
 // Wall mass scaling for steady-state scenes (MODEL §0.4 P9, §5.3): the wall beads' inertial mass is the scene's
 // wall mass times `factor`. The steady state is a force balance (MODEL §6.3) in which no mass appears, so it is
 // unchanged, while the wall chain limit sqrt(m_w / k) grows like sqrt(factor) until the fluid's acoustic CFL
-// binds: fresh_cell with factor 4 and dt_mode = follow_limit steps at 1.09e-8 s instead of 5.9e-9 s. The
+// binds: fresh_cell with factor 2 and dt_mode = follow_limit steps at 8.4e-9 s instead of 5.9e-9 s. The
 // transient is not physical (slower wall modes); tests/test_physics.cpp checks the steady area and turgor
 // against the plain physical run.
 #include "engine/effects/effects.hpp"
@@ -32,8 +32,8 @@ private:
 
 const std::vector<ParamSpec>& specs() {
     static const std::vector<ParamSpec> s = {
-        realParam("factor", "1", 4.0, 1.0, 1e4,
-                  "wall bead mass / scene wall bead mass; 4 lets the acoustic CFL bind in fresh_cell (MODEL §5.3)"),
+        realParam("factor", "1", 2.0, 1.0, 1e4,
+                  "wall bead mass / scene wall bead mass (fresh_cell: 2, wall chain limit x sqrt 2, MODEL §5.3)"),
     };
     return s;
 }
