@@ -48,7 +48,7 @@ const std::vector<ParamSpec>& numericsSpecs() {
                   "Verlet skin / h: lists are rebuilt when a particle moved half the skin"),
         intParam("sample_interval_steps", 100, 1, 1000000, "steps between measurements (steady test, health checks)"),
         intParam("threads", 0, 0, 64,
-                 "threads inside one step (the fluid pair pass); 0 = automatic: 2 from N_f = 4000 on a machine with "
+                 "threads inside one step (the fluid pair pass); 0 = automatic: 2 from N_f = 2000 on a machine with "
                  "two or more cores, else 1 (docs/performance.md); results are the same for any value"),
     };
     return s;

@@ -16,9 +16,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// numerics.threads = 0: two threads from this many fluid particles on. Below it the wake-up and the idle
-// second core cost more than half the pair pass saves (cellsim bench throughput, docs/performance.md).
-constexpr std::size_t kAutoThreadsMinFluid = 4000;
+// numerics.threads = 0: two threads from this many fluid particles on. Measured (cellsim bench throughput,
+// load ~1.5, docs/performance.md): N_f = 500 0.97x, 2000 1.15-1.24x, 8000 1.17-1.19x against one thread;
+// below 2000 the wake-ups and the cache lines crossing cores cost what the second core saves.
+constexpr std::size_t kAutoThreadsMinFluid = 2000;
 
 int threadsFor(int requested, std::size_t n_fluid) {
     if (requested > 0) return requested;
@@ -58,6 +59,7 @@ Simulation::Simulation(Scene scene, SimulationOptions options)
     follow_interval_ = static_cast<std::uint64_t>(num.integer("sample_interval_steps"));
     if (const int threads = threadsFor(num.integer("threads"), world_.fluid.size()); threads > 1)
         pool_ = std::make_unique<WorkerPool>(threads);
+    world_.pool = pool_.get();
     if (follow_limit_) world_.dt_s = world_.dt_prev_s = followedStep();
     const StepBudget b = stepBudget();
     if (world_.dt_s > b.limit_s && !options_.allow_unstable_dt) {

@@ -6,6 +6,7 @@
 // the caller runs its lane too. Callers give every lane its own outputs and reduce them in lane order, so which
 // thread ran a lane never changes a result (docs/determinism.md).
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <thread>
 #include <vector>
@@ -27,6 +28,21 @@ public:
     template <class F>
     void run(int lanes, F& fn) {
         runRaw(lanes, [](void* ctx, int lane) { (*static_cast<F*>(ctx))(lane); }, &fn);
+    }
+
+    // fn(begin, end) over [0, n) cut into one contiguous range per thread, for loops whose iterations are
+    // independent (any cut gives the same result). Half-and-half matches the pair pass's two lanes, so each
+    // thread mostly touches the particles whose sums it just wrote (fewer cache lines cross cores); finer
+    // chunks were slower (docs/performance.md).
+    template <class F>
+    static void forRanges(WorkerPool* pool, std::size_t n, F&& fn) {
+        const int parts = pool ? pool->threads() : 1;
+        if (parts == 1) return fn(std::size_t{0}, n);
+        auto lane = [&](int l) {
+            fn(n * static_cast<std::size_t>(l) / static_cast<std::size_t>(parts),
+               n * static_cast<std::size_t>(l + 1) / static_cast<std::size_t>(parts));
+        };
+        pool->run(parts, lane);
     }
 
 private:

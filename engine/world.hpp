@@ -10,6 +10,8 @@
 
 namespace cellsim {
 
+class WorkerPool;
+
 // Wall (DEM) beads in ring order: bead k is bonded to k+1, the last to the first (MODEL §1.2).
 struct WallState {
     std::vector<double> x, y;            // position at step n [m]
@@ -113,6 +115,7 @@ struct World {
 
     NeighbourRequest request;
     FluidPairTerms pair_terms;
+    WorkerPool* pool = nullptr;            // the stepper's threads for per-particle loops (null: one thread)
     FluidPairs fluid_pairs;
     ContactPairs contact_pairs;
     WallPairs wall_pairs;

@@ -5,6 +5,7 @@
 // When dt changes between steps (dt following h), the predictor uses the previous step's half and the kick
 // the mean of the two half steps, (dt_prev + dt)/2, which keeps the scheme second order.
 #include "engine/effects/effects.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -22,11 +23,13 @@ private:
     static void predict(World& world) {
         const double half = world.first_step ? 0.0 : 0.5 * world.dt_prev_s;
         auto& f = world.fluid;
-        for (std::size_t a = 0; a < f.size(); ++a) {
-            f.vx_pred[a] = f.vx[a] + half * f.ax_prev[a];
-            f.vy_pred[a] = f.vy[a] + half * f.ay_prev[a];
-            f.rho_pred[a] = f.rho[a] + half * f.drho_prev[a];
-        }
+        WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
+            for (std::size_t a = a0; a < a1; ++a) {
+                f.vx_pred[a] = f.vx[a] + half * f.ax_prev[a];
+                f.vy_pred[a] = f.vy[a] + half * f.ay_prev[a];
+                f.rho_pred[a] = f.rho[a] + half * f.drho_prev[a];
+            }
+        });
         auto& w = world.wall;
         for (std::size_t k = 0; k < w.size(); ++k) {
             w.vx_pred[k] = w.vx[k] + half * w.ax_prev[k];
@@ -37,17 +40,19 @@ private:
         const double dt = world.dt_s;
         const double kick = world.first_step ? 0.5 * dt : 0.5 * (world.dt_prev_s + dt);
         auto& f = world.fluid;
-        for (std::size_t a = 0; a < f.size(); ++a) {
-            const double ax = f.fx[a] / f.mass[a], ay = f.fy[a] / f.mass[a];
-            f.vx[a] += kick * ax;
-            f.vy[a] += kick * ay;
-            f.rho[a] += kick * f.drho[a];
-            f.x[a] += dt * f.vx[a];
-            f.y[a] += dt * f.vy[a];
-            f.ax_prev[a] = ax;
-            f.ay_prev[a] = ay;
-            f.drho_prev[a] = f.drho[a];
-        }
+        WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
+            for (std::size_t a = a0; a < a1; ++a) {
+                const double ax = f.fx[a] / f.mass[a], ay = f.fy[a] / f.mass[a];
+                f.vx[a] += kick * ax;
+                f.vy[a] += kick * ay;
+                f.rho[a] += kick * f.drho[a];
+                f.x[a] += dt * f.vx[a];
+                f.y[a] += dt * f.vy[a];
+                f.ax_prev[a] = ax;
+                f.ay_prev[a] = ay;
+                f.drho_prev[a] = f.drho[a];
+            }
+        });
         auto& w = world.wall;
         if (w.fixed) return;
         const double inv_m = 1.0 / w.bead_mass_kg;
