@@ -3,12 +3,19 @@
 namespace cellsim {
 
 namespace {
-// Polls before sleeping in the kernel (a few microseconds): long enough to catch the next loop of a step
-// without a futex wake-up, short enough not to take a core from the thread doing the serial part of the
-// step when the machine is shared (oversubscribed cores made longer spins slower, docs/performance.md).
-constexpr int kSpinPolls = 1000;
+// Polls before sleeping in the kernel: about the serial gap between two parallel loops of a step at
+// N_f = 8000 (~100 us), because a futex wake-up on this VM costs tens of microseconds, as much as a whole
+// integrate pass. 1000 polls gave 1.17x at N_f = 8000 on 2 cores, 5000 1.33x, 20000 1.68x (quiet machine,
+// docs/performance.md); the yields in relax() keep the spin from taking a busy machine's core.
+constexpr int kSpinPolls = 20000;
 
-inline void relax() {
+// One poll of a spin: a pause, and every 64th poll a yield, so that on a busy machine a spinning thread hands
+// its core to whatever else is runnable there (often the caller itself) instead of taking it from it.
+inline void relax(int polls) {
+    if ((polls & 63) == 63) {
+        std::this_thread::yield();
+        return;
+    }
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
 #endif
@@ -61,7 +68,7 @@ void WorkerPool::runRaw(int lanes, LaneFn fn, void* ctx) {
         const int d = done_.load(std::memory_order_acquire);
         if (d == lanes) return;
         if (polls < kSpinPolls) {
-            relax();
+            relax(polls);
         } else {
             done_.wait(d, std::memory_order_acquire);
         }
@@ -74,7 +81,7 @@ void WorkerPool::workerLoop() {
         std::uint64_t c = claim_.load(std::memory_order_acquire);
         for (int polls = 0; generationOf(c) == seen; ++polls) {
             if (polls < kSpinPolls) {
-                relax();
+                relax(polls);
             } else {
                 claim_.wait(c, std::memory_order_acquire);
             }
