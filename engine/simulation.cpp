@@ -17,8 +17,9 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // numerics.threads = 0: two threads from this many fluid particles on. Measured (cellsim bench throughput,
-// load ~1.5, docs/performance.md): N_f = 500 0.97x, 2000 1.15-1.24x, 8000 1.17-1.19x against one thread;
-// below 2000 the wake-ups and the cache lines crossing cores cost what the second core saves.
+// docs/performance.md): with the cores free 1.40x / 1.59x / 1.68x at N_f = 500 / 2000 / 8000, with both cores
+// busy 0.7-0.8x (median); a short step (40 us at N_f = 500) loses most when a thread is descheduled, and the
+// machines this runs on are shared (sweeps, the app's UI), so small cells stay on one thread.
 constexpr std::size_t kAutoThreadsMinFluid = 2000;
 
 int threadsFor(int requested, std::size_t n_fluid) {

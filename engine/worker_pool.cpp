@@ -39,13 +39,15 @@ WorkerPool::~WorkerPool() {
 bool WorkerPool::claimAndRun(std::uint32_t generation, bool worker) {
     std::uint64_t c = claim_.load(std::memory_order_acquire);
     for (;;) {
-        if (generationOf(c) != generation || laneOf(c) >= static_cast<std::uint32_t>(lanes_)) return false;
+        const auto lanes = static_cast<std::uint32_t>(lanes_.load(std::memory_order_relaxed));
+        if (generationOf(c) != generation || laneOf(c) >= lanes) return false;
         if (claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel, std::memory_order_acquire)) break;
     }
     // The lane is ours and its run() cannot finish before we report it, so fn_ and ctx_ are that run's.
+    const int lanes = lanes_.load(std::memory_order_relaxed);  // before the last lane lets run() return
     fn_(ctx_, static_cast<int>(laneOf(c)));
     if (worker) worker_lanes_.fetch_add(1, std::memory_order_relaxed);
-    if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == lanes_) done_.notify_one();
+    if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == lanes) done_.notify_one();
     return true;
 }
 
@@ -56,7 +58,7 @@ void WorkerPool::runRaw(int lanes, LaneFn fn, void* ctx) {
     }
     fn_ = fn;
     ctx_ = ctx;
-    lanes_ = lanes;
+    lanes_.store(lanes, std::memory_order_relaxed);
     done_.store(0, std::memory_order_relaxed);
     const std::uint32_t generation = generationOf(claim_.load(std::memory_order_relaxed)) + 1;
     claim_.store(static_cast<std::uint64_t>(generation) << 32, std::memory_order_release);  // publishes fn_ ...

@@ -58,9 +58,9 @@ private:
     std::atomic<int> done_{0};  // lanes finished in the current run()
     std::atomic<bool> stop_{false};
     std::atomic<std::uint64_t> lanes_run_{0}, worker_lanes_{0};
-    LaneFn fn_ = nullptr;
+    LaneFn fn_ = nullptr;         // read only by the holder of a claimed lane: its run() cannot end meanwhile
     void* ctx_ = nullptr;
-    int lanes_ = 0;
+    std::atomic<int> lanes_{0};  // read before a claim, possibly while the caller starts the next run()
 };
 
 }  // namespace cellsim
