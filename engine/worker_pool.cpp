@@ -22,7 +22,8 @@ inline void relax(int polls) {
 }
 
 constexpr std::uint32_t generationOf(std::uint64_t c) { return static_cast<std::uint32_t>(c >> 32); }
-constexpr std::uint32_t laneOf(std::uint64_t c) { return static_cast<std::uint32_t>(c); }
+constexpr std::uint32_t lanesOf(std::uint64_t c) { return static_cast<std::uint32_t>(c >> 16) & 0xffffu; }
+constexpr std::uint32_t laneOf(std::uint64_t c) { return static_cast<std::uint32_t>(c) & 0xffffu; }
 }  // namespace
 
 WorkerPool::WorkerPool(int threads) {
@@ -39,29 +40,28 @@ WorkerPool::~WorkerPool() {
 bool WorkerPool::claimAndRun(std::uint32_t generation, bool worker) {
     std::uint64_t c = claim_.load(std::memory_order_acquire);
     for (;;) {
-        const auto lanes = static_cast<std::uint32_t>(lanes_.load(std::memory_order_relaxed));
-        if (generationOf(c) != generation || laneOf(c) >= lanes) return false;
+        if (generationOf(c) != generation || laneOf(c) >= lanesOf(c)) return false;
         if (claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel, std::memory_order_acquire)) break;
     }
     // The lane is ours and its run() cannot finish before we report it, so fn_ and ctx_ are that run's.
-    const int lanes = lanes_.load(std::memory_order_relaxed);  // before the last lane lets run() return
     fn_(ctx_, static_cast<int>(laneOf(c)));
     if (worker) worker_lanes_.fetch_add(1, std::memory_order_relaxed);
-    if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == lanes) done_.notify_one();
+    if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<int>(lanesOf(c))) done_.notify_one();
     return true;
 }
 
 void WorkerPool::runRaw(int lanes, LaneFn fn, void* ctx) {
-    if (workers_.empty() || lanes <= 1) {
+    if (workers_.empty() || lanes <= 1 || lanes > 0xffff) {
         for (int lane = 0; lane < lanes; ++lane) fn(ctx, lane);
         return;
     }
     fn_ = fn;
     ctx_ = ctx;
-    lanes_.store(lanes, std::memory_order_relaxed);
     done_.store(0, std::memory_order_relaxed);
     const std::uint32_t generation = generationOf(claim_.load(std::memory_order_relaxed)) + 1;
-    claim_.store(static_cast<std::uint64_t>(generation) << 32, std::memory_order_release);  // publishes fn_ ...
+    // Publishes fn_, ctx_ and done_ = 0 with the new generation and lane count.
+    claim_.store((static_cast<std::uint64_t>(generation) << 32) | (static_cast<std::uint64_t>(lanes) << 16),
+                 std::memory_order_release);
     claim_.notify_all();
     lanes_run_.fetch_add(static_cast<std::uint64_t>(lanes), std::memory_order_relaxed);
     while (claimAndRun(generation, false)) {

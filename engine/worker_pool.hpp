@@ -52,15 +52,15 @@ private:
     bool claimAndRun(std::uint32_t generation, bool worker);  // runs one lane of that run(); false if none left
 
     std::vector<std::thread> workers_;
-    // Generation of the current run() in the high 32 bits, next unclaimed lane in the low 32: a worker that
-    // wakes late cannot claim a lane of a later run() with the function of an earlier one.
+    // One word for the claims: generation of the current run() (bits 32-63), its lane count (16-31) and the
+    // next unclaimed lane (0-15). A worker that wakes late checks all three in the value it swaps, so it can
+    // neither claim a lane of a later run() nor read the lane count of one that is being set up.
     std::atomic<std::uint64_t> claim_{0};
     std::atomic<int> done_{0};  // lanes finished in the current run()
     std::atomic<bool> stop_{false};
     std::atomic<std::uint64_t> lanes_run_{0}, worker_lanes_{0};
-    LaneFn fn_ = nullptr;         // read only by the holder of a claimed lane: its run() cannot end meanwhile
+    LaneFn fn_ = nullptr;  // read only by the holder of a claimed lane: its run() cannot end meanwhile
     void* ctx_ = nullptr;
-    std::atomic<int> lanes_{0};  // read before a claim, possibly while the caller starts the next run()
 };
 
 }  // namespace cellsim
