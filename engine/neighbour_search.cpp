@@ -91,9 +91,10 @@ void NeighbourSearch::rebuild(World& world) {
 
     const double fluid_cut = 2.0 * world.smoothing_length_m;
     const double contact_cut = std::max(world.request.contact_cutoff_m, fluid_cut);
-    if (world.request.fluid_pairs || world.request.contact_pairs) {
+    const bool fluid_list = world.request.fluid_pairs || world.request.fluid_pair_list;
+    if (fluid_list || world.request.contact_pairs) {
         // One grid of fluid particles serves both searches; cell size = the larger cutoff plus skin.
-        double cell = std::max(world.request.fluid_pairs ? fluid_cut : 0.0,
+        double cell = std::max(fluid_list ? fluid_cut : 0.0,
                                      world.request.contact_pairs ? contact_cut : 0.0) + skin_m_;
         const auto& f = world.fluid;
         double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
@@ -128,8 +129,9 @@ void NeighbourSearch::rebuild(World& world) {
         std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
         for (std::size_t a = 0; a < f.size(); ++a) cell_particles_[fill[particle_cell_[a]]++] = static_cast<std::uint32_t>(a);
     }
-    if (world.request.fluid_pairs) buildFluidPairs(world, fluid_cut + skin_m_);
-    if (world.request.contact_pairs) buildContactPairs(world, contact_cut + skin_m_);
+    if (fluid_list) buildFluidPairs(world, fluid_cut + skin_m_);
+    if (world.request.contact_pairs)
+        buildContactPairs(world, contact_cut + skin_m_, world.request.contact_cutoff_m + skin_m_);
     if (world.request.wall_pairs) buildWallPairs(world, world.request.wall_cutoff_m + skin_m_);
 }
 
@@ -171,19 +173,24 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
         }
     }
     // Size the active arrays for the whole list once per rebuild: the per-step refresh fills a prefix.
+    // Without a request for them (only the fused pair pass reads the list) they stay empty.
+    p.count = 0;
+    if (!world.request.fluid_pairs) return;
     const std::size_t n = p.list_i.size();
     for (auto* v : {&p.i, &p.j}) v->resize(n);
     for (auto* v : {&p.dx, &p.dy, &p.r2, &p.grad}) v->resize(n);
     p.w.resize(world.request.kernel_values ? n : 0);
-    p.count = 0;
 }
 
-void NeighbourSearch::buildContactPairs(World& world, double cutoff_m) {
+void NeighbourSearch::buildContactPairs(World& world, double cutoff_m, double force_cutoff_m) {
     const auto& f = world.fluid;
     auto& p = world.contact_pairs;
     p.fluid.clear();
     p.centre.clear();
+    near_only_fluid_.clear();
+    near_only_centre_.clear();
     const double c2 = cutoff_m * cutoff_m;
+    const double force2 = std::min(force_cutoff_m, cutoff_m) * std::min(force_cutoff_m, cutoff_m);
     const std::size_t nw = world.wall.size();
     for (std::size_t c = 0; c < 2 * nw; ++c) {
         const double cxm = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
@@ -200,14 +207,23 @@ void NeighbourSearch::buildContactPairs(World& world, double cutoff_m) {
                 for (std::uint32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) {
                     const std::uint32_t a = cell_particles_[t];
                     const double dx = f.x[a] - cxm, dy = f.y[a] - cym;
-                    if (dx * dx + dy * dy < c2) {
+                    const double d2 = dx * dx + dy * dy;
+                    if (d2 < force2) {
                         p.fluid.push_back(a);
                         p.centre.push_back(static_cast<std::uint32_t>(c));
+                    } else if (d2 < c2) {
+                        near_only_fluid_.push_back(a);
+                        near_only_centre_.push_back(static_cast<std::uint32_t>(c));
                     }
                 }
             }
         }
     }
+    // The contact force loops over the first part only: with r_c = 6 um and 2h = 13.6 um (fresh_cell) it is
+    // about a quarter of the list.
+    p.force_count = p.fluid.size();
+    p.fluid.insert(p.fluid.end(), near_only_fluid_.begin(), near_only_fluid_.end());
+    p.centre.insert(p.centre.end(), near_only_centre_.begin(), near_only_centre_.end());
 }
 
 void NeighbourSearch::buildWallPairs(World& world, double cutoff_m) {
@@ -286,6 +302,7 @@ void NeighbourSearch::refreshNearWall(World& world) const {
     const auto& p = world.contact_pairs;
     for (std::size_t q = 0; q < p.fluid.size(); ++q) {
         const std::uint32_t a = p.fluid[q], c = p.centre[q];
+        if (f.near_wall[a]) continue;  // already flagged by a nearer centre: most pairs near the wall
         const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
         const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
         const double dx = f.x[a] - cx, dy = f.y[a] - cy;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "engine/input_error.hpp"
 #include "engine/setup.hpp"
@@ -14,6 +15,18 @@ namespace cellsim {
 namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// numerics.threads = 0: two threads from this many fluid particles on. Measured (cellsim bench throughput,
+// docs/performance.md): with the cores free 1.40x / 1.59x / 1.68x at N_f = 500 / 2000 / 8000, with both cores
+// busy 0.7-0.8x (median); a short step (40 us at N_f = 500) loses most when a thread is descheduled, and the
+// machines this runs on are shared (sweeps, the app's UI), so small cells stay on one thread.
+constexpr std::size_t kAutoThreadsMinFluid = 2000;
+
+int threadsFor(int requested, std::size_t n_fluid) {
+    if (requested > 0) return requested;
+    const unsigned cores = std::thread::hardware_concurrency();
+    return (n_fluid >= kAutoThreadsMinFluid && cores >= 2) ? 2 : 1;
+}
 
 std::string formatLimits(const StepBudget& b) {
     std::ostringstream o;
@@ -45,6 +58,9 @@ Simulation::Simulation(Scene scene, SimulationOptions options)
     dt_max_s_ = num.real("dt_s");
     dt_safety_ = num.real("dt_safety");
     follow_interval_ = static_cast<std::uint64_t>(num.integer("sample_interval_steps"));
+    if (const int threads = threadsFor(num.integer("threads"), world_.fluid.size()); threads > 1)
+        pool_ = std::make_unique<WorkerPool>(threads);
+    world_.pool = pool_.get();
     if (follow_limit_) world_.dt_s = world_.dt_prev_s = followedStep();
     const StepBudget b = stepBudget();
     if (world_.dt_s > b.limit_s && !options_.allow_unstable_dt) {
@@ -57,9 +73,15 @@ Simulation::Simulation(Scene scene, SimulationOptions options)
     }
 }
 
-void Simulation::configureAll() {
+void Simulation::configureEffects() {
     world_.request = NeighbourRequest{};
+    world_.pair_terms = FluidPairTerms{};
     for (auto& e : effects_) e->configure(world_);
+    world_.pair_terms.fused = world_.pair_terms.any();
+}
+
+void Simulation::configureAll() {
+    configureEffects();
     neighbours_.forceRebuild();
 }
 
@@ -108,6 +130,15 @@ void Simulation::step() {
     std::fill(w.fx.begin(), w.fx.end(), 0.0);
     std::fill(w.fy.begin(), w.fy.end(), 0.0);
     runPhase(Phase::Density);
+    if (world_.pair_terms.fused) {
+        // The fluid pair sums of continuity, pressure and viscosity in one loop (engine/fluid_pair_pass.hpp),
+        // after the density phase has set the per-particle pressure terms; counted as forces.
+        const auto t0 = Clock::now();
+        pair_pass_.run(world_, pool_.get());
+        const double s = secondsSince(t0);
+        pair_pass_seconds_ += s;
+        phase_seconds_[static_cast<std::size_t>(Phase::Forces)] += s;
+    }
     runPhase(Phase::Forces);
     // Reactions collected on the massless virtual beads go 1/2-1/2 to their end beads (MODEL §1.3).
     const std::size_t nw = w.size();
@@ -153,8 +184,7 @@ void Simulation::serialize(StateArchive& ar) {
     if (!ar.saving()) {
         // Re-derive the effects' constants from the loaded parameters, then restore the lists' reference
         // positions (configure asks for a rebuild, which would reorder pairs and break bit-exact continuation).
-        world_.request = NeighbourRequest{};
-        for (auto& e : effects_) e->configure(world_);
+        configureEffects();
     }
     neighbours_.serialize(ar);
 }

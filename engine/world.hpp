@@ -10,6 +10,8 @@
 
 namespace cellsim {
 
+class WorkerPool;
+
 // Wall (DEM) beads in ring order: bead k is bonded to k+1, the last to the first (MODEL §1.2).
 struct WallState {
     std::vector<double> x, y;            // position at step n [m]
@@ -49,7 +51,8 @@ struct FluidState {
 };
 
 // Fluid-fluid pairs: the Verlet list (all pairs within 2h + skin at the last rebuild) and, refreshed every
-// step, the pairs of it that are within 2h now, with the kernel evaluated at the current positions.
+// step when an effect asks for them (NeighbourRequest::fluid_pairs), the pairs of it that are within 2h now,
+// with the kernel evaluated at the current positions; otherwise the active arrays stay empty.
 struct FluidPairs {
     std::vector<std::uint32_t> list_i, list_j;   // Verlet list
     std::vector<std::uint32_t> i, j;             // active pairs (i < j), r < 2h: the first `count` entries
@@ -60,8 +63,13 @@ struct FluidPairs {
 };
 
 // Fluid particle to wall centre pairs; centre c < N_w is wall bead c, c >= N_w is virtual bead c - N_w.
+// The list holds every pair within max(contact cutoff, 2h) + skin at the last rebuild (2h for the near-wall
+// flags); the first force_count of them were within the contact cutoff + skin, the only ones the contact force
+// can reach before the next rebuild (all of them when the list is made by hand).
 struct ContactPairs {
     std::vector<std::uint32_t> fluid, centre;
+    std::uint64_t force_count = ~std::uint64_t{0};
+    std::size_t forcePairs() const { return force_count < fluid.size() ? force_count : fluid.size(); }
 };
 
 // Non-bonded wall bead pairs (|k - l| >= 2 along the ring).
@@ -71,12 +79,24 @@ struct WallPairs {
 
 // What the effects of a scene need from the neighbour search (filled when effects are configured).
 struct NeighbourRequest {
-    bool fluid_pairs = false;
+    bool fluid_pairs = false;      // the active pairs with their stored geometry and kernel, refreshed every step
+    bool fluid_pair_list = false;  // only the Verlet list (the fused pair pass computes the geometry itself)
     bool contact_pairs = false;
     bool wall_pairs = false;
     bool kernel_values = false;    // W itself (not only its gradient) for every fluid pair
     double contact_cutoff_m = 0;   // fluid to wall centre (also 2h for the near-wall flag)
     double wall_cutoff_m = 0;      // wall bead to wall bead
+};
+
+// Terms of the fused fluid pair pass (engine/fluid_pair_pass.hpp), registered by the effects that own them.
+struct FluidPairTerms {
+    bool continuity = false;                 // d rho_a/dt (continuity_density, MODEL §2.7)
+    bool pressure = false;                   // symmetric pressure force (pressure, MODEL §2.6)
+    const double* pressure_coeff = nullptr;  // m_a (P_a + p_b)/rho_a^2 per particle, set by pressure every step
+    bool viscosity = false;                  // Morris laminar viscosity (morris_viscosity, MODEL §2.9)
+    double viscosity_Pa_s = 0;               // eta [Pa s]
+    bool fused = false;                      // set by the stepper: the pass sums them, the effects do not
+    bool any() const { return continuity || pressure || viscosity; }
 };
 
 struct World {
@@ -97,6 +117,8 @@ struct World {
     FluidState fluid;
 
     NeighbourRequest request;
+    FluidPairTerms pair_terms;
+    WorkerPool* pool = nullptr;            // the stepper's threads for per-particle loops (null: one thread)
     FluidPairs fluid_pairs;
     ContactPairs contact_pairs;
     WallPairs wall_pairs;

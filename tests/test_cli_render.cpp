@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -51,7 +52,7 @@ std::vector<std::string> lines(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("cellsim render: frames by simulated time, manifest rows, PNG size") {
-    const fs::path dir = fs::temp_directory_path() / "cellsim_render_cli_test";
+    const fs::path dir = fs::temp_directory_path() / ("cellsim_render_cli_test_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     REQUIRE(runCli("render --scene fresh_cell --until 2e-6 --every 1e-6 --size 200x150 --out " + dir.string()) == 0);
     const auto manifest = lines(dir / "manifest.csv");
@@ -69,7 +70,7 @@ TEST_CASE("cellsim render: frames by simulated time, manifest rows, PNG size") {
 }
 
 TEST_CASE("cellsim figure3: fresh, dried and side-by-side PNGs of the stated size") {
-    const fs::path dir = fs::temp_directory_path() / "cellsim_figure3_cli_test";
+    const fs::path dir = fs::temp_directory_path() / ("cellsim_figure3_cli_test_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     REQUIRE(runCli("figure3 --size 256x240 --out " + dir.string()) == 0);
     for (const char* f : {"fresh.png", "dried.png"}) {

@@ -11,6 +11,7 @@
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
 #include "engine/sweep.hpp"
+#include "test_support.hpp"
 
 using namespace cellsim;
 namespace fs = std::filesystem;
@@ -102,7 +103,7 @@ TEST_CASE("fitLine recovers an exact line, and R2 of noisy data") {
 }
 
 TEST_CASE("cellsim sweep on a reduced 3-state scene writes figure4.csv, fits.csv, figure4.gp") {
-    const fs::path out = fs::temp_directory_path() / "cellsim_sweep_test";
+    const fs::path out = cellsim::test::scratchPath("cellsim_sweep_test");
     fs::remove_all(out);
     const std::string cmd = std::string(CELLSIM_BINARY) + " sweep --scene " + CELLSIM_TEST_DATA +
                             "/sweep_reduced.toml --out " + out.string() + " > /dev/null 2>&1";

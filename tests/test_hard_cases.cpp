@@ -15,6 +15,7 @@
 
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
+#include "test_support.hpp"
 
 using namespace cellsim;
 
@@ -106,9 +107,11 @@ TEST_CASE("hard: random live changes of Pi, Lp and Psi_e every 50 steps for 1e5 
 
 TEST_CASE("hard: dt at 200 % of the limit, forced past the guard, is caught with a diagnosis and no NaN out") {
     namespace fs = std::filesystem;
-    const fs::path out = fs::temp_directory_path() / "cellsim_unstable_test";
+    const fs::path out = cellsim::test::scratchPath("cellsim_unstable_test");
     fs::remove_all(out);
+    // The seed's wall mass and a fixed step, so that 1.318e-8 s is twice the wall chain limit (6.59e-9 s).
     const std::string cmd = std::string(CELLSIM_BINARY) + " run --scene fresh_cell --until 100e-6 --allow-unstable-dt " +
+                            "--param numerics.dt_mode=fixed --param wall_mass_scaling.factor=1 " +
                             "--param numerics.dt_s=1.318e-8 --out " + out.string() + " > " + (out.string() + ".log") +
                             " 2>&1";
     const int status = std::system(cmd.c_str());

@@ -10,6 +10,7 @@
 #include "engine/input_error.hpp"
 #include "engine/scene.hpp"
 #include "engine/simulation.hpp"
+#include "test_support.hpp"
 
 using namespace cellsim;
 
@@ -132,7 +133,7 @@ TEST_CASE("--param overrides: unknown table, key, bad value") {
 
 TEST_CASE("cellsim run: bad input exits 2 and writes nothing") {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / "cellsim_bad_input_test";
+    const fs::path dir = cellsim::test::scratchPath("cellsim_bad_input_test");
     fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path scene = dir / "bad.toml";

@@ -11,6 +11,7 @@
 #include "engine/input_error.hpp"
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
+#include "test_support.hpp"
 
 using namespace cellsim;
 namespace fs = std::filesystem;
@@ -33,7 +34,7 @@ std::vector<char> readAll(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("save at t1 (between two samples), load, continue to t2 == one run to t2, bit for bit") {
-    const fs::path file = fs::temp_directory_path() / "cellsim_state_test.state";
+    const fs::path file = cellsim::test::scratchPath("cellsim_state_test.state");
     const double t1 = 20.0025e-6, t2 = 40e-6;  // t1 = 4000.5 steps: not on the 100-step sample grid
     Runner whole(freshScene());
     runTo(whole, t2);
@@ -57,13 +58,13 @@ TEST_CASE("save at t1 (between two samples), load, continue to t2 == one run to 
 }
 
 TEST_CASE("damaged or foreign state files are refused with a message naming the file") {
-    const fs::path file = fs::temp_directory_path() / "cellsim_state_damaged.state";
+    const fs::path file = cellsim::test::scratchPath("cellsim_state_damaged.state");
     Runner r(freshScene());
     runTo(r, 1e-6);
     r.save(file.string());
     const std::vector<char> good = readAll(file);
     auto refused = [&](std::vector<char> bytes, const char* expected) {
-        const fs::path bad = fs::temp_directory_path() / "cellsim_state_bad.state";
+        const fs::path bad = cellsim::test::scratchPath("cellsim_state_bad.state");
         std::ofstream(bad, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         Runner target(freshScene());
         CHECK_THROWS_WITH_AS(target.load(bad.string()), doctest::Contains(expected), InputError);
@@ -104,4 +105,21 @@ TEST_CASE("determinism: the same scene in 1 thread and in 2 concurrent threads g
     tb.join();
     CHECK(a == alone);
     CHECK(b == alone);
+}
+
+TEST_CASE("determinism: threads inside a step (numerics.threads = 1, 2, 3) give one state hash") {
+    // The fused pair pass cuts the pair list into fixed lanes with their own accumulators, reduced in lane
+    // order, so the thread count decides only who sums a lane (engine/fluid_pair_pass.hpp).
+    auto hashWith = [](int threads) {
+        Scene s = freshScene();
+        applyOverride(s, "numerics.threads=" + std::to_string(threads));
+        Runner r(std::move(s));
+        REQUIRE(r.sim().threads() == threads);
+        runTo(r, 20e-6);
+        REQUIRE(r.sim().world().step > 1000);
+        return r.sim().stateHash();
+    };
+    const std::uint64_t one = hashWith(1);
+    CHECK(hashWith(2) == one);
+    CHECK(hashWith(3) == one);
 }

@@ -1,5 +1,9 @@
 #pragma once
 // Small hand-made worlds and effect construction for unit tests.
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,6 +12,12 @@
 #include "engine/world.hpp"
 
 namespace cellsim::test {
+
+// A path in the temporary directory unique to this process: parallel ctest jobs, and test runs of other
+// checkouts on the same machine, never share (or delete) each other's files.
+inline std::filesystem::path scratchPath(const std::string& name) {
+    return std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+}
 
 // An effect from the registry with its defaults, after `overrides` (key, value) are applied.
 inline std::unique_ptr<Effect> makeEffect(const std::string& name,

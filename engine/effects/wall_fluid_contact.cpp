@@ -35,7 +35,9 @@ public:
         const auto& p = world.contact_pairs;
         const std::size_t nw = w.size();
         const double rc2 = rc_m_ * rc_m_;
-        for (std::size_t q = 0; q < p.fluid.size(); ++q) {
+        // Only the pairs that were within r_c + skin at the rebuild can be within r_c now.
+        const std::size_t n = p.forcePairs();
+        for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t a = p.fluid[q], c = p.centre[q];
             const bool is_bead = c < nw;
             const double cx = is_bead ? w.x[c] : v.x[c - nw];
@@ -43,9 +45,9 @@ public:
             const double dx = f.x[a] - cx, dy = f.y[a] - cy;
             const double r2 = dx * dx + dy * dy;
             if (r2 >= rc2 || r2 == 0.0) continue;
-            const double r = std::sqrt(r2);
-            const double mag = f0_N_ * law_.forceOverF0(r);
-            const double fx = mag * dx / r, fy = mag * dy / r;
+            const double r = std::sqrt(r2), inv_r = 1.0 / r;
+            const double mag = f0_N_ * law_.forceOverF0(r, inv_r);
+            const double fx = mag * dx * inv_r, fy = mag * dy * inv_r;
             f.fx[a] += fx;
             f.fy[a] += fy;
             if (is_bead) {

@@ -1,0 +1,66 @@
+#pragma once
+// A persistent pool of worker threads for the data-parallel loops of one step: the threads are started once
+// with the simulation, so a step pays a wake-up, never a thread start or an allocation.
+// run(lanes, fn) calls fn(lane) once for every lane in [0, lanes) and returns when all are done. Lanes are
+// claimed dynamically (the caller takes part), so a worker the machine has not scheduled yet costs nothing:
+// the caller runs its lane too. Callers give every lane its own outputs and reduce them in lane order, so which
+// thread ran a lane never changes a result (docs/determinism.md).
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+namespace cellsim {
+
+class WorkerPool {
+public:
+    explicit WorkerPool(int threads);  // threads in all, the calling thread included; 1 = no workers
+    ~WorkerPool();
+    WorkerPool(const WorkerPool&) = delete;
+    WorkerPool& operator=(const WorkerPool&) = delete;
+
+    int threads() const { return static_cast<int>(workers_.size()) + 1; }
+    // Lanes run so far in all, and by the workers (the rest the caller ran itself): how much the pool helped.
+    std::uint64_t lanesRun() const { return lanes_run_.load(std::memory_order_relaxed); }
+    std::uint64_t lanesRunByWorkers() const { return worker_lanes_.load(std::memory_order_relaxed); }
+
+    template <class F>
+    void run(int lanes, F& fn) {
+        runRaw(lanes, [](void* ctx, int lane) { (*static_cast<F*>(ctx))(lane); }, &fn);
+    }
+
+    // fn(begin, end) over [0, n) cut into one contiguous range per thread, for loops whose iterations are
+    // independent (any cut gives the same result). Half-and-half matches the pair pass's two lanes, so each
+    // thread mostly touches the particles whose sums it just wrote (fewer cache lines cross cores); finer
+    // chunks were slower (docs/performance.md).
+    template <class F>
+    static void forRanges(WorkerPool* pool, std::size_t n, F&& fn) {
+        const int parts = pool ? pool->threads() : 1;
+        if (parts == 1) return fn(std::size_t{0}, n);
+        auto lane = [&](int l) {
+            fn(n * static_cast<std::size_t>(l) / static_cast<std::size_t>(parts),
+               n * static_cast<std::size_t>(l + 1) / static_cast<std::size_t>(parts));
+        };
+        pool->run(parts, lane);
+    }
+
+private:
+    using LaneFn = void (*)(void*, int);
+    void runRaw(int lanes, LaneFn fn, void* ctx);
+    void workerLoop();
+    bool claimAndRun(std::uint32_t generation, bool worker);  // runs one lane of that run(); false if none left
+
+    std::vector<std::thread> workers_;
+    // One word for the claims: generation of the current run() (bits 32-63), its lane count (16-31) and the
+    // next unclaimed lane (0-15). A worker that wakes late checks all three in the value it swaps, so it can
+    // neither claim a lane of a later run() nor read the lane count of one that is being set up.
+    std::atomic<std::uint64_t> claim_{0};
+    std::atomic<int> done_{0};  // lanes finished in the current run()
+    std::atomic<bool> stop_{false};
+    std::atomic<std::uint64_t> lanes_run_{0}, worker_lanes_{0};
+    LaneFn fn_ = nullptr;  // read only by the holder of a claimed lane: its run() cannot end meanwhile
+    void* ctx_ = nullptr;
+};
+
+}  // namespace cellsim
