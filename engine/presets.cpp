@@ -23,28 +23,28 @@ const char* const kDensityEffects[] = {"continuity_density", "shepard_density"};
 }  // namespace
 
 // Picked from the Pareto front of `cellsim bench accuracy --out out/accuracy` (docs/accuracy.md: the run of
-// 2026-12-12 12:05 UTC, 17 runs in 770 s, load ~1 on the 2 cores). Each preset's numbers are its own row of
+// 2026-12-12 14:16 UTC after the performance work, 17 runs in 697 s, the other core busy). Each preset's numbers are its own row of
 // that run ("preset" group), measured exactly as applyPreset applies it. Errors in % (absolute values); costs
 // on one core (timings repeat to about +-15 % with the machine's load). The Young-Laplace and hoop-strain
 // errors scatter by about +-1.5 % from one resolution to the next at N_f <= 500 (the edge settling of MODEL
-// §0.4 P2): the classroom preset's 0.15 % is its measured value, not a bound (N_f = 125 and 500 read 1.4-1.6 %).
+// §0.4 P2): the classroom preset's 0.15 % is its measured value, not a bound (N_f = 125 reads 1.4 %).
 const std::vector<Preset>& presets() {
     static const std::vector<Preset> table = {
         {"classroom", "N_f 250, dt 0.9 of the limit: fast (a drying stage in seconds), errors up to ~2 %", 250,
          {"numerics.dt_mode=follow_limit", "numerics.dt_safety=0.9", "numerics.dt_s=1e-5", "numerics.kernel=quartic"},
          "continuity_density",
          // turgor, Young-Laplace, hoop strain, dried X/X0, dried A/A0 vs the finest run [%]
-         {0.0001, 0.15, 0.07, 0.0002, 1.59},
+         {0.0002, 0.15, 0.07, 0.0002, 1.29},
          // wall s per simulated us, wall s to the fresh steady state
-         {0.0034, 0.34}},
+         {0.0025, 0.26}},
         {"balanced", "N_f 1000, dt 0.75 of the limit: about half a percent", 1000,
          {"numerics.dt_mode=follow_limit", "numerics.dt_safety=0.75", "numerics.dt_s=1e-5", "numerics.kernel=quartic"},
-         "continuity_density", {0.0000, 0.47, 0.46, 0.0003, 0.50}, {0.028, 3.6}},
-        {"publication", "N_f 4000, dt 0.9 of the limit: the finest resolution measured, about 0.2 %", 4000,
+         "continuity_density", {0.0002, 0.45, 0.44, 0.0001, 0.38}, {0.022, 3.1}},
+        {"publication", "N_f 4000, dt 0.9 of the limit: the finest resolution measured, below 0.1 %", 4000,
          {"numerics.dt_mode=follow_limit", "numerics.dt_safety=0.9", "numerics.dt_s=1e-5", "numerics.kernel=quartic"},
          "continuity_density",
          // dried A/A0: no finer run to compare with; the Richardson estimate of its resolution error
-         {0.0008, 0.014, 0.004, 0.0000, 0.24}, {0.19, 22.8}},
+         {0.0005, 0.010, 0.001, 0.0005, 0.05}, {0.13, 16.3}},
     };
     return table;
 }

@@ -14,7 +14,7 @@ namespace {
 
 constexpr const char* kOwnLabel = "scene's own settings";
 
-// "error up to 1.6 %, 0.34 s to steady": what the menu and the combo show next to a preset's name.
+// "error up to 1.3 %, 0.26 s to steady": what the menu and the combo show next to a preset's name.
 std::string shortExpectation(const Preset& p) {
     char text[96];
     std::snprintf(text, sizeof text, "error up to %.2g %%, %.2g s to steady", worstErrorPct(p), p.cost.wall_s_to_steady);
@@ -29,7 +29,7 @@ std::string tooltipText(const Preset& p) {
 
 constexpr const char* kOwnTooltip =
     "Each scene file's own resolution and time step, as written (most scenes: N_f = 500, dt 5 ns). "
-    "docs/accuracy.md gives their measured error too (N_f = 500: up to 1.6 %).";
+    "docs/accuracy.md gives their measured error too (N_f = 500: 0.7–1.6 %, depending on round-off).";
 
 }  // namespace
 
