@@ -56,7 +56,7 @@ void runState(const Scene& scene, const std::string& dir) {
     std::size_t saved = 0;
     while (runner.advance(RunTarget{-1, true}) || runner.protocol().records().size() > saved) {
         while (runner.protocol().records().size() > saved) {
-            char name[32];
+            char name[48];  // "stage_" + up to 20 digits + ".state": never truncated
             std::snprintf(name, sizeof name, "stage_%02zu.state", ++saved);
             runner.save((fs::path(dir) / name).string());
         }
