@@ -87,6 +87,64 @@ TEST_CASE("contraction_drying: the perimeter falls with the moisture, by c_w (1 
     }
 }
 
+TEST_CASE("drying accelerators: wall mass x 2, c_d 3e4 and dt 0.75 of the limit keep the plain run's steady states") {
+    // water_potential_drying reduced to fresh, Psi_e = -0.15 MPa (turgid) and -0.75 MPa (flaccid, X/X0 ~ 0.4),
+    // as shipped (wall_mass_scaling x 2, dt_s cap 2e-8 so the wall limit x sqrt 2 is followed, settling damping
+    // 3e4 1/s) against the plain physical run: the scene's wall mass, dt <= the seed's 5e-9 s, no settling
+    // damping. A steady state is a force and water-potential balance (MODEL §6.3) with no mass or damping in
+    // it, so the accelerated states must equal the plain ones within the settling scatter; 0.5 % is the
+    // performance issue's bound, a quarter of the +-2 % history scatter of MODEL §0.4 P2 (measured: <= 0.1 %).
+    // Compared: area,
+    // moisture, perimeter, interior turgor. Not the Feret diameter: the fold pattern of a flaccid wall is
+    // selected by round-off (+-0.1 D0 between bit-different runs, docs/performance.md), so it is no test of
+    // an accelerator. Turgor of the flaccid state is compared absolutely (it is ~0, a ratio means nothing):
+    // within 0.5 % of the fresh turgor (1.5 kPa), the steady test's own |Psi_c - Psi_e| < 1 kPa plus margin.
+    struct Run {
+        std::vector<StageRecord> rec;
+        std::uint64_t steps = 0;
+    };
+    auto run = [](const std::vector<std::string>& overrides) {
+        Scene scene = loadScene(std::string(CELLSIM_SCENE_DIR) + "/water_potential_drying.toml");
+        for (const auto& o : overrides) applyOverride(scene, o);
+        // Stage 0 fresh, 1 Psi_e = -0.15 MPa (switches on van 't Hoff and h following the mass), 5 -0.75 MPa.
+        scene.stages = {scene.stages[0], scene.stages[1], scene.stages[5]};
+        Runner runner(std::move(scene));
+        while (runner.advance(RunTarget{-1, true})) {
+        }
+        REQUIRE_MESSAGE(runner.healthy(), runner.failure().message);
+        return Run{runner.protocol().records(), runner.sim().world().step};
+    };
+    const Run plain = run({"wall_mass_scaling.factor=1", "numerics.dt_s=5e-9", "settling_damping.rate_per_s=0"});
+    const Run fast = run({});
+    REQUIRE(plain.rec.size() == 3);
+    REQUIRE(fast.rec.size() == 3);
+    const Measurements& p0 = plain.rec[0].end;
+    const Measurements& f0 = fast.rec[0].end;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const Measurements& p = plain.rec[i].end;
+        const Measurements& f = fast.rec[i].end;
+        INFO(plain.rec[i].label);
+        CHECK(fast.rec[i].steady);
+        // Undamped, the flaccid wall's slow modes keep the kinetic energy above 1e-6 of the wall's (small)
+        // elastic energy for the whole 1 ms stage limit (measured: 200k steps), so the plain flaccid state is
+        // taken at that limit, 900 us after its ramp ended: its mass and area have long stopped moving
+        // (the water exchange time is ~15 us, MODEL §3.2), only the wall's residual ringing is left.
+        if (i < 2) CHECK(plain.rec[i].steady);
+        else CHECK(plain.rec[i].end_s - plain.rec[i].start_s == doctest::Approx(1e-3).epsilon(1e-3));
+        MESSAGE(plain.rec[i].label, ": A ", f.area_m2 / p.area_m2 - 1, ", X/X0 ",
+                (f.mass_kg / f0.mass_kg) / (p.mass_kg / p0.mass_kg) - 1, ", P ", f.perimeter_m / p.perimeter_m - 1,
+                ", turgor ", f.turgor_Pa - p.turgor_Pa, " Pa (", p.turgor_Pa, ")");
+        CHECK(f.area_m2 == doctest::Approx(p.area_m2).epsilon(0.005));
+        CHECK(f.mass_kg == doctest::Approx(p.mass_kg).epsilon(0.005));
+        CHECK(f.mass_kg / f0.mass_kg == doctest::Approx(p.mass_kg / p0.mass_kg).epsilon(0.005));
+        CHECK(f.area_m2 / f0.area_m2 == doctest::Approx(p.area_m2 / p0.area_m2).epsilon(0.005));
+        CHECK(f.perimeter_m / f0.perimeter_m == doctest::Approx(p.perimeter_m / p0.perimeter_m).epsilon(0.005));
+        CHECK(std::abs(f.turgor_Pa - p.turgor_Pa) <= 0.005 * p0.turgor_Pa);
+    }
+    MESSAGE("steps: plain ", plain.steps, ", accelerated ", fast.steps);
+    CHECK(fast.steps < plain.steps);
+}
+
 TEST_CASE("fitLine recovers an exact line, and R2 of noisy data") {
     const LineFit exact = fitLine({0.2, 0.4, 0.6, 1.0}, {0.55, 0.65, 0.75, 0.95});
     CHECK(exact.slope == doctest::Approx(0.5));
