@@ -94,8 +94,7 @@ TEST_CASE("drying accelerators: wall mass x 2, c_d 3e4 and dt 0.75 of the limit 
     // damping. A steady state is a force and water-potential balance (MODEL §6.3) with no mass or damping in
     // it, so the accelerated states must equal the plain ones within the settling scatter; 0.5 % is the
     // performance issue's bound, a quarter of the +-2 % history scatter of MODEL §0.4 P2 (measured: <= 0.1 %).
-    // Compared: area,
-    // moisture, perimeter, interior turgor. Not the Feret diameter: the fold pattern of a flaccid wall is
+    // Compared: area, moisture, perimeter, interior turgor. Not the Feret diameter: the fold pattern of a flaccid wall is
     // selected by round-off (+-0.1 D0 between bit-different runs, docs/performance.md), so it is no test of
     // an accelerator. Turgor of the flaccid state is compared absolutely (it is ~0, a ratio means nothing):
     // within 0.5 % of the fresh turgor (1.5 kPa), the steady test's own |Psi_c - Psi_e| < 1 kPa plus margin.
@@ -127,8 +126,9 @@ TEST_CASE("drying accelerators: wall mass x 2, c_d 3e4 and dt 0.75 of the limit 
         CHECK(fast.rec[i].steady);
         // Undamped, the flaccid wall's slow modes keep the kinetic energy above 1e-6 of the wall's (small)
         // elastic energy for the whole 1 ms stage limit (measured: 200k steps), so the plain flaccid state is
-        // taken at that limit, 900 us after its ramp ended: its mass and area have long stopped moving
-        // (the water exchange time is ~15 us, MODEL §3.2), only the wall's residual ringing is left.
+        // taken at that limit, 900 us after its ramp ended: its mass and area have long stopped moving (water
+        // exchange time R / (2 Lp |Pi|) ~ 15 us: MODEL §3.2's tau with the osmotic stiffness |Pi| ~ 0.5 MPa
+        // in place of the wall's, a flaccid wall having none), only the wall's residual ringing is left.
         if (i < 2) CHECK(plain.rec[i].steady);
         else CHECK(plain.rec[i].end_s - plain.rec[i].start_s == doctest::Approx(1e-3).epsilon(1e-3));
         MESSAGE(plain.rec[i].label, ": A ", f.area_m2 / p.area_m2 - 1, ", X/X0 ",
