@@ -205,9 +205,10 @@ void EngineThread::load(const std::string& path) {
         Scene scene = loadScene(path);
         if (!accuracy_preset_.empty()) {
             try {
-                applyPreset(scene, accuracy_preset_);
+                Scene with_preset = scene;  // applyPreset may stop half way: the file's own scene stays intact
+                applyPreset(with_preset, accuracy_preset_);
+                scene = std::move(with_preset);
             } catch (const InputError& e) {  // e.g. a scene without fluid has no resolution to scale
-                scene = loadScene(path);
                 addNote("accuracy preset '" + accuracy_preset_ + "' does not apply here (" + e.what() +
                         "): the scene runs with its own settings");
             }

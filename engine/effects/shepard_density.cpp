@@ -31,6 +31,7 @@
 //    20x more - the collapse that ended in NaN in the prototype. The pass must not replace the continuity
 //    equation.
 #include "engine/effects/effects.hpp"
+#include "engine/fluid_pair_pass.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -50,18 +51,11 @@ public:
     }
 
 private:
-    // d rho_a/dt = sum_b mu_b (v_a - v_b) . grad_a W_ab, the same sum as continuity_density.cpp.
+    // d rho_a/dt = sum_b mu_b (v_a - v_b) . grad_a W_ab: continuity_density's term, over the stored pairs.
     static void continuityRate(World& world) {
-        auto& f = world.fluid;
-        const auto& p = world.fluid_pairs;
-        const double inv_h = 1.0 / world.height_m;
-        for (std::size_t q = 0; q < p.count; ++q) {
-            const std::uint32_t a = p.i[q], b = p.j[q];
-            const double vr = (f.vx_pred[a] - f.vx_pred[b]) * p.dx[q] + (f.vy_pred[a] - f.vy_pred[b]) * p.dy[q];
-            const double g = vr * p.grad[q] * inv_h;
-            f.drho[a] += f.mass[b] * g;
-            f.drho[b] += f.mass[a] * g;
-        }
+        FluidPairTerms continuity;
+        continuity.continuity = true;
+        sumStoredPairs(world, continuity);
     }
     void shepardPass(World& world) {
         auto& f = world.fluid;
