@@ -51,6 +51,7 @@ struct Result {
     int n_fluid = 0, threads = 1;
     std::uint64_t steps = 0;
     double wall_s = 0, pairs = 0, pair_pass_s = 0;
+    std::uint64_t rebuilds = 0;  // neighbour list rebuilds during the timed steps
     double worker_lane_share = 0;  // lanes of the pair pass the worker thread ran (the caller ran the rest)
     std::array<double, kPhaseCount> phase_s{};
     std::vector<std::pair<std::string, double>> effect_s;  // wall time inside each effect [s]
@@ -61,6 +62,7 @@ Result measure(int n_fluid, int threads, std::uint64_t steps) {
     sim.run(200);  // past the first neighbour build and the start transient of the lists
     const auto phases0 = sim.phaseSeconds();
     const double pair_pass0 = sim.pairPassSeconds();
+    const std::uint64_t rebuilds0 = sim.neighbourRebuilds();
     std::vector<double> effect0;
     for (const auto& e : sim.effectStats()) effect0.push_back(e.seconds);
     double pairs = 0;
@@ -74,6 +76,7 @@ Result measure(int n_fluid, int threads, std::uint64_t steps) {
     r.threads = sim.threads();
     r.steps = steps;
     r.pair_pass_s = sim.pairPassSeconds() - pair_pass0;
+    r.rebuilds = sim.neighbourRebuilds() - rebuilds0;
     if (const WorkerPool* pool = sim.pool(); pool && pool->lanesRun() > 0)
         r.worker_lane_share = static_cast<double>(pool->lanesRunByWorkers()) / static_cast<double>(pool->lanesRun());
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -122,9 +125,9 @@ int throughput(bool quick, const std::string& out) {
             std::printf("\n");
             if (threads == 1) {  // where the time goes, per step
                 const double per_step_us = 1e6 / static_cast<double>(r.steps);
-                std::printf("%8s us/step: total %.1f, neighbours %.1f, pair pass %.1f", "", r.wall_s * per_step_us,
-                            r.phase_s[static_cast<std::size_t>(Phase::Neighbours)] * per_step_us,
-                            r.pair_pass_s * per_step_us);
+                std::printf("%8s us/step: total %.1f, neighbours %.1f (%llu rebuilds), pair pass %.1f", "",
+                            r.wall_s * per_step_us, r.phase_s[static_cast<std::size_t>(Phase::Neighbours)] * per_step_us,
+                            static_cast<unsigned long long>(r.rebuilds), r.pair_pass_s * per_step_us);
                 for (const auto& [name, s] : r.effect_s)
                     if (s * per_step_us >= 0.05) std::printf(", %s %.1f", name.c_str(), s * per_step_us);
                 std::printf("\n");

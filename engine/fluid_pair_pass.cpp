@@ -1,97 +1,168 @@
 #include "engine/fluid_pair_pass.hpp"
 
+#include <algorithm>
 #include <array>
-#include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "engine/kernel.hpp"
+#include "engine/simd4.hpp"
 #include "engine/worker_pool.hpp"
 
 namespace cellsim {
 
 namespace {
 
-// Per-particle inputs and the constants of the terms.
+using simd::f64x4;
+using simd::i64x4;
+
+struct Constants {
+    double inv_H;    // 1/H [m^-1]: mu_b = m_b / H (MODEL §0.3)
+    double two_eta;  // eta_a + eta_b = 2 eta [Pa s] (one fluid)
+    double eps2;     // 0.01 h^2 [m^2], Morris's regulariser of r^2
+};
+
+// The terms of one pair (T = double) or of particle a against four partners b (T = f64x4, a's values S =
+// double broadcast): the continuity factor c (drho_a += m_b c, drho_b += m_a c) and the force (fx, fy) on a,
+// minus it on b. Terms are compile-time: C continuity, P pressure, V viscosity (bit 0, 1, 2 of Mask).
+// Swapping a and b flips dx, dy, dvx, dvy and leaves every product and sum bit for bit the same (both
+// commute in IEEE arithmetic), so the pair force is exactly antisymmetric whichever side is a.
+template <int Mask, class S, class T>
+inline void pairTerms(const Constants& k, S m_a, T m_b, S mp_a, T mp_b, S rho_a, T rho_b, T dx, T dy, T r2, T grad,
+                      T dvx, T dvy, T& c, T& fx, T& fy) {
+    constexpr bool C = Mask & 1, P = Mask & 2, V = Mask & 4;
+    // MODEL §2.7: v_ab . grad_a W_ab = (v_ab . r_ab) (dW/dr)/r; the same for b (both factors change sign).
+    if constexpr (C) c = (dvx * dx + dvy * dy) * grad * k.inv_H;
+    if constexpr (P || V) {
+        fx = T{};
+        fy = T{};
+        if constexpr (P) {
+            // MODEL §2.6: m_a mu_b ((P_a+p_b)/rho_a^2 + (P_b+p_b)/rho_b^2) = (m_b mp_a + m_a mp_b) / H, along r_ab.
+            const T s = -(m_b * mp_a + m_a * mp_b) * k.inv_H * grad;
+            fx = s * dx;
+            fy = s * dy;
+        }
+        if constexpr (V) {
+            // MODEL §2.9: r_ab . grad_a W_ab = r^2 (dW/dr)/r (< 0): the force opposes the relative velocity.
+            const T s = m_a * m_b * k.inv_H * k.two_eta * r2 * grad / (rho_a * rho_b * (r2 + k.eps2));
+            fx += s * dvx;
+            fy += s * dvy;
+        }
+    }
+}
+
+// Per-particle inputs, indexed by particle (stored pairs) or by slot (blocks).
 struct Inputs {
-    const double *vx, *vy, *m, *rho, *mp;  // v* [m/s], m [kg], rho* [kg m^-3], m (P + p_b)/rho^2
-    double inv_H;                          // 1/H [m^-1]: mu_b = m_b / H (MODEL §0.3)
-    double two_eta;                        // eta_a + eta_b = 2 eta [Pa s] (one fluid)
-    double eps2;                           // 0.01 h^2 [m^2], Morris's regulariser of r^2
+    const double *x, *y, *vx, *vy, *m, *rho, *mp;  // [m], v* [m/s], m [kg], rho* [kg m^-3], m (P + p_b)/rho^2
 };
 
 struct Outputs {
     double *drho, *fx, *fy;
 };
 
-// Terms are compile-time: C continuity, P pressure, V viscosity (bit 0, 1, 2 of a mask).
+Constants constantsOf(const World& world, const FluidPairTerms& t) {
+    const double h = world.smoothing_length_m;
+    return {1.0 / world.height_m, 2.0 * t.viscosity_Pa_s, 0.01 * h * h};
+}
+
+// ---- Stored active pairs (an effect run on its own): one pair at a time.
+
 template <int Mask>
-inline void addPair(const Inputs& in, const Outputs& out, std::uint32_t a, std::uint32_t b, double dx, double dy,
-                    double r2, double grad) {
-    constexpr bool C = Mask & 1, P = Mask & 2, V = Mask & 4;
-    const double dvx = in.vx[a] - in.vx[b], dvy = in.vy[a] - in.vy[b];
-    if constexpr (C) {
-        // MODEL §2.7: v_ab . grad_a W_ab = (v_ab . r_ab) (dW/dr)/r; the same for b (both factors change sign).
-        const double g = (dvx * dx + dvy * dy) * grad * in.inv_H;
-        out.drho[a] += in.m[b] * g;
-        out.drho[b] += in.m[a] * g;
-    }
-    if constexpr (P || V) {
-        double fx = 0, fy = 0;
-        if constexpr (P) {
-            // MODEL §2.6: m_a mu_b ((P_a+p_b)/rho_a^2 + (P_b+p_b)/rho_b^2) = (m_b mp_a + m_a mp_b) / H, along
-            // r_ab; the pair force is antisymmetric, so linear momentum is exact.
-            const double s = -(in.m[b] * in.mp[a] + in.m[a] * in.mp[b]) * in.inv_H * grad;
-            fx = s * dx;
-            fy = s * dy;
+void storedPairs(const FluidPairs& p, const Constants& k, const Inputs& in, const Outputs& out) {
+    constexpr bool C = Mask & 1, P = Mask & 2;
+    for (std::size_t q = 0; q < p.count; ++q) {
+        const std::uint32_t a = p.i[q], b = p.j[q];
+        const double dvx = in.vx[a] - in.vx[b], dvy = in.vy[a] - in.vy[b];
+        double c = 0, fx = 0, fy = 0;
+        pairTerms<Mask>(k, in.m[a], in.m[b], P ? in.mp[a] : 0.0, P ? in.mp[b] : 0.0, in.rho[a], in.rho[b], p.dx[q],
+                        p.dy[q], p.r2[q], p.grad[q], dvx, dvy, c, fx, fy);
+        if constexpr (C) {
+            out.drho[a] += in.m[b] * c;
+            out.drho[b] += in.m[a] * c;
         }
-        if constexpr (V) {
-            // MODEL §2.9: r_ab . grad_a W_ab = r^2 (dW/dr)/r (< 0): the force opposes the relative velocity.
-            const double s = in.m[a] * in.m[b] * in.inv_H * in.two_eta * r2 * grad /
-                             (in.rho[a] * in.rho[b] * (r2 + in.eps2));
-            fx += s * dvx;
-            fy += s * dvy;
+        if constexpr (Mask & 6) {
+            out.fx[a] += fx;
+            out.fy[a] += fy;
+            out.fx[b] -= fx;
+            out.fy[b] -= fy;
         }
-        out.fx[a] += fx;
-        out.fy[a] += fy;
-        out.fx[b] -= fx;
-        out.fy[b] -= fy;
     }
 }
 
-// Pairs [q0, q1) of the Verlet list: the skin pairs (r >= 2h now) are skipped, the kernel is evaluated here.
+template <std::size_t... M>
+constexpr std::array<void (*)(const FluidPairs&, const Constants&, const Inputs&, const Outputs&), 8> storedTable(
+    std::index_sequence<M...>) {
+    return {&storedPairs<static_cast<int>(M)>...};
+}
+
+// ---- Blocks: slots [s0, s1), each against its blocks of four; lanes that are not a partner within 2h in a
+// higher slot get a zero kernel gradient, so they add exactly +0. Returns the pairs within 2h.
+
 template <KernelType K, int Mask>
-std::size_t verletRange(const FluidState& f, const FluidPairs& p, double h, const Inputs& in, const Outputs& out,
-                        std::size_t q0, std::size_t q1) {
-    const double support2 = 4.0 * h * h;
-    const KernelEvaluator kernel(K, h);
-    const std::uint32_t* li = p.list_i.data();
-    const std::uint32_t* lj = p.list_j.data();
-    const double* x = f.x.data();
-    const double* y = f.y.data();
-    std::size_t active = 0;
-    for (std::size_t q = q0; q < q1; ++q) {
-        const std::uint32_t a = li[q], b = lj[q];
-        const double dx = x[a] - x[b], dy = y[a] - y[b];
-        const double r2 = dx * dx + dy * dy;
-        if (r2 >= support2) continue;
-        addPair<Mask>(in, out, a, b, dx, dy, r2, kernel.evaluate<K>(std::sqrt(r2)).grad_factor);
-        ++active;
+std::size_t blockRange(const FluidPairBlocks& blocks, const KernelEvaluator& kernel, double support2_m2,
+                       const Constants& k, const Inputs& in, const Outputs& out, std::size_t s0, std::size_t s1) {
+    constexpr bool C = Mask & 1, P = Mask & 2, V = Mask & 4;
+    constexpr std::size_t W = FluidPairBlocks::kWidth;
+    const std::uint32_t* start = blocks.entry_start.data();
+    const std::uint32_t* block = blocks.entry_block.data();
+    const f64x4 support2 = simd::splat(support2_m2);
+    const f64x4 zero{};
+    const i64x4 lane{0, 1, 2, 3};
+    i64x4 active{};
+    for (std::size_t s = s0; s < s1; ++s) {
+        if (start[s] == start[s + 1]) continue;
+        const double xa = in.x[s], ya = in.y[s], ma = in.m[s];
+        const double vxa = C || V ? in.vx[s] : 0.0, vya = C || V ? in.vy[s] : 0.0;
+        const double rhoa = V ? in.rho[s] : 1.0, mpa = P ? in.mp[s] : 0.0;
+        const i64x4 self{static_cast<std::int64_t>(s), static_cast<std::int64_t>(s), static_cast<std::int64_t>(s),
+                         static_cast<std::int64_t>(s)};
+        f64x4 drho_a{}, fx_a{}, fy_a{};
+        for (std::uint32_t e = start[s]; e < start[s + 1]; ++e) {
+            const std::size_t j0 = static_cast<std::size_t>(block[e]) * W;
+            const f64x4 dx = xa - simd::load(in.x + j0), dy = ya - simd::load(in.y + j0);
+            const f64x4 r2 = dx * dx + dy * dy;
+            const i64x4 partner = (r2 < support2) & ((lane + static_cast<std::int64_t>(j0)) > self);
+            const f64x4 grad = simd::keep(partner, kernel.gradFactor<K>(simd::sqrt(r2)));
+            active -= partner;  // true lanes are -1
+            const f64x4 dvx = C || V ? vxa - simd::load(in.vx + j0) : zero;
+            const f64x4 dvy = C || V ? vya - simd::load(in.vy + j0) : zero;
+            const f64x4 mb = simd::load(in.m + j0);
+            const f64x4 rhob = V ? simd::load(in.rho + j0) : zero + 1.0;
+            const f64x4 mpb = P ? simd::load(in.mp + j0) : zero;
+            f64x4 c = zero, fx = zero, fy = zero;
+            pairTerms<Mask>(k, ma, mb, mpa, mpb, rhoa, rhob, dx, dy, r2, grad, dvx, dvy, c, fx, fy);
+            if constexpr (C) {
+                drho_a += mb * c;
+                simd::store(out.drho + j0, simd::load(out.drho + j0) + ma * c);
+            }
+            if constexpr (P || V) {
+                fx_a += fx;
+                fy_a += fy;
+                simd::store(out.fx + j0, simd::load(out.fx + j0) - fx);
+                simd::store(out.fy + j0, simd::load(out.fy + j0) - fy);
+            }
+        }
+        if constexpr (C) out.drho[s] += simd::sum(drho_a);
+        if constexpr (P || V) {
+            out.fx[s] += simd::sum(fx_a);
+            out.fy[s] += simd::sum(fy_a);
+        }
     }
-    return active;
+    return static_cast<std::size_t>(simd::sum(active));
 }
 
-using RangeFn = std::size_t (*)(const FluidState&, const FluidPairs&, double, const Inputs&, const Outputs&,
-                                std::size_t, std::size_t);
+using BlockFn = std::size_t (*)(const FluidPairBlocks&, const KernelEvaluator&, double, const Constants&,
+                                const Inputs&, const Outputs&, std::size_t, std::size_t);
 
 template <KernelType K, std::size_t... M>
-constexpr std::array<RangeFn, 8> rangeTable(std::index_sequence<M...>) {
-    return {&verletRange<K, static_cast<int>(M)>...};
+constexpr std::array<BlockFn, 8> blockTable(std::index_sequence<M...>) {
+    return {&blockRange<K, static_cast<int>(M)>...};
 }
 
-RangeFn selectRange(KernelType k, int mask) {
-    static constexpr auto quartic = rangeTable<KernelType::Quartic>(std::make_index_sequence<8>{});
-    static constexpr auto cubic = rangeTable<KernelType::CubicSpline>(std::make_index_sequence<8>{});
-    static constexpr auto wendland = rangeTable<KernelType::WendlandC2>(std::make_index_sequence<8>{});
+BlockFn selectBlockFn(KernelType k, int mask) {
+    static constexpr auto quartic = blockTable<KernelType::Quartic>(std::make_index_sequence<8>{});
+    static constexpr auto cubic = blockTable<KernelType::CubicSpline>(std::make_index_sequence<8>{});
+    static constexpr auto wendland = blockTable<KernelType::WendlandC2>(std::make_index_sequence<8>{});
     switch (k) {
     case KernelType::CubicSpline: return cubic[static_cast<std::size_t>(mask)];
     case KernelType::WendlandC2: return wendland[static_cast<std::size_t>(mask)];
@@ -100,25 +171,8 @@ RangeFn selectRange(KernelType k, int mask) {
     return quartic[static_cast<std::size_t>(mask)];
 }
 
-template <int Mask>
-void storedPairs(const FluidPairs& p, const Inputs& in, const Outputs& out) {
-    for (std::size_t q = 0; q < p.count; ++q) addPair<Mask>(in, out, p.i[q], p.j[q], p.dx[q], p.dy[q], p.r2[q], p.grad[q]);
-}
-
-template <std::size_t... M>
-constexpr std::array<void (*)(const FluidPairs&, const Inputs&, const Outputs&), 8> storedTable(std::index_sequence<M...>) {
-    return {&storedPairs<static_cast<int>(M)>...};
-}
-
 int termMask(const FluidPairTerms& t) {
     return (t.continuity ? 1 : 0) | (t.pressure && t.pressure_coeff ? 2 : 0) | (t.viscosity ? 4 : 0);
-}
-
-Inputs inputsOf(const World& world, const FluidPairTerms& t) {
-    const auto& f = world.fluid;
-    const double h = world.smoothing_length_m;
-    return {f.vx_pred.data(), f.vy_pred.data(), f.mass.data(), f.rho_pred.data(), t.pressure_coeff,
-            1.0 / world.height_m, 2.0 * t.viscosity_Pa_s, 0.01 * h * h};
 }
 
 }  // namespace
@@ -126,45 +180,90 @@ Inputs inputsOf(const World& world, const FluidPairTerms& t) {
 void sumStoredPairs(World& world, const FluidPairTerms& terms) {
     static constexpr auto table = storedTable(std::make_index_sequence<8>{});
     auto& f = world.fluid;
-    table[static_cast<std::size_t>(termMask(terms))](world.fluid_pairs, inputsOf(world, terms),
+    const Inputs in{f.x.data(), f.y.data(), f.vx_pred.data(), f.vy_pred.data(), f.mass.data(), f.rho_pred.data(),
+                    terms.pressure_coeff};
+    table[static_cast<std::size_t>(termMask(terms))](world.fluid_pairs, constantsOf(world, terms), in,
                                                      {f.drho.data(), f.fx.data(), f.fy.data()});
 }
 
 void FluidPairPass::run(World& world, WorkerPool* pool) {
     const FluidPairTerms& t = world.pair_terms;
     auto& f = world.fluid;
-    const auto& p = world.fluid_pairs;
-    const std::size_t n = f.size();
+    const FluidPairBlocks& blocks = world.fluid_blocks;
+    const std::size_t ns = blocks.slot_particle.size();
+    if (blocks.entry_start.size() != ns + 1 || ns < f.size())
+        throw std::logic_error("fluid pair pass: the pair blocks were not built with the Verlet list");
     const int mask = termMask(t);
-    const Inputs in = inputsOf(world, t);
-    const RangeFn range = selectRange(world.kernel, mask);
-    const double h = world.smoothing_length_m;
-    lane_acc_.assign(static_cast<std::size_t>(kPairLanes - 1) * 3 * n, 0.0);
-    const std::size_t np = p.list_i.size();
+
+    // Inputs in slot order; padding slots sit far away (every lane against them is masked) with zero mass.
+    constexpr double kFarAway_m = 1e20;
+    packed_.resize(7 * ns);
+    double* px = packed_.data();
+    double *py = px + ns, *pvx = py + ns, *pvy = pvx + ns, *pm = pvy + ns, *prho = pm + ns, *pmp = prho + ns;
+    for (std::size_t s = 0; s < ns; ++s) {
+        const std::uint32_t a = blocks.slot_particle[s];
+        if (a == FluidPairBlocks::kEmpty) {
+            px[s] = py[s] = kFarAway_m;
+            pvx[s] = pvy[s] = pm[s] = pmp[s] = 0.0;
+            prho[s] = 1.0;
+            continue;
+        }
+        px[s] = f.x[a];
+        py[s] = f.y[a];
+        pvx[s] = f.vx_pred[a];
+        pvy[s] = f.vy_pred[a];
+        pm[s] = f.mass[a];
+        prho[s] = f.rho_pred[a];
+        pmp[s] = t.pressure_coeff ? t.pressure_coeff[a] : 0.0;
+    }
+    const Inputs in{px, py, pvx, pvy, pm, prho, pmp};
+    const Constants k = constantsOf(world, t);
+    const KernelEvaluator kernel(world.kernel, world.smoothing_length_m);
+    const double support2 = 4.0 * world.smoothing_length_m * world.smoothing_length_m;
+    const BlockFn range = selectBlockFn(world.kernel, mask);
+
+    // Lanes cut the slots where the running count of blocks crosses l/kPairLanes of the total, each summing
+    // into its own arrays; reduced in lane order below, so 1 or 2 threads give the same bits.
+    lane_acc_.assign(static_cast<std::size_t>(kPairLanes) * 3 * ns, 0.0);
+    std::array<std::size_t, kPairLanes + 1> cut{};
+    const std::uint32_t total = blocks.entry_start[ns];
+    for (int l = 1; l < kPairLanes; ++l) {
+        const std::uint32_t goal = static_cast<std::uint32_t>(std::uint64_t{total} * static_cast<std::uint64_t>(l) /
+                                                              kPairLanes);
+        cut[static_cast<std::size_t>(l)] = static_cast<std::size_t>(
+            std::lower_bound(blocks.entry_start.begin(), blocks.entry_start.end() - 1, goal) -
+            blocks.entry_start.begin());
+    }
+    cut[kPairLanes] = ns;
     std::array<std::size_t, kPairLanes> active{};
     auto lane = [&](int l) {
-        const std::size_t q0 = np * static_cast<std::size_t>(l) / kPairLanes;
-        const std::size_t q1 = np * static_cast<std::size_t>(l + 1) / kPairLanes;
-        double* acc = lane_acc_.data() + static_cast<std::size_t>(l > 0 ? l - 1 : 0) * 3 * n;
-        const Outputs out = l == 0 ? Outputs{f.drho.data(), f.fx.data(), f.fy.data()}
-                                   : Outputs{acc, acc + n, acc + 2 * n};
-        active[static_cast<std::size_t>(l)] = range(f, p, h, in, out, q0, q1);
+        double* acc = lane_acc_.data() + static_cast<std::size_t>(l) * 3 * ns;
+        active[static_cast<std::size_t>(l)] = range(blocks, kernel, support2, k, in, {acc, acc + ns, acc + 2 * ns},
+                                                    cut[static_cast<std::size_t>(l)],
+                                                    cut[static_cast<std::size_t>(l) + 1]);
     };
     if (pool) {
         pool->run(kPairLanes, lane);
     } else {
         for (int l = 0; l < kPairLanes; ++l) lane(l);
     }
-    // Reduce in lane order (lane 0 summed into the world's arrays directly).
-    for (int l = 1; l < kPairLanes; ++l) {
-        const double* acc = lane_acc_.data() + static_cast<std::size_t>(l - 1) * 3 * n;
-        if (mask & 1)
-            for (std::size_t a = 0; a < n; ++a) f.drho[a] += acc[a];
-        if (mask & 6)
-            for (std::size_t a = 0; a < n; ++a) {
-                f.fx[a] += acc[n + a];
-                f.fy[a] += acc[2 * n + a];
-            }
+
+    // Reduce in lane order, back to particle order.
+    const double* acc = lane_acc_.data();
+    for (std::size_t s = 0; s < ns; ++s) {
+        const std::uint32_t a = blocks.slot_particle[s];
+        if (a == FluidPairBlocks::kEmpty) continue;
+        double drho = acc[s], fx = acc[ns + s], fy = acc[2 * ns + s];
+        for (std::size_t l = 1; l < kPairLanes; ++l) {
+            drho += acc[l * 3 * ns + s];
+            fx += acc[l * 3 * ns + ns + s];
+            fy += acc[l * 3 * ns + 2 * ns + s];
+        }
+        if (mask & 1) f.drho[a] += drho;
+        if (mask & 6) {
+            f.fx[a] += fx;
+            f.fy[a] += fy;
+        }
     }
     active_ = 0;
     for (std::size_t a : active) active_ += a;

@@ -2,7 +2,8 @@
 // The symmetric fluid pair sums that read the same kernel gradient, evaluated in one loop (MODEL §2.6, §2.7,
 // §2.9). The effects that own the physics (continuity_density, pressure, morris_viscosity) register their term
 // in World::pair_terms when configured; the stepper then runs this pass once per step, after the density phase,
-// straight over the Verlet list (distance, skin test and kernel computed in the loop, nothing stored per pair).
+// over the Verlet list regrouped into blocks of four (engine/pair_blocks.hpp): each particle against four
+// partners at once, distance, support test and kernel computed in the loop, nothing stored per pair.
 // An effect run on its own (a unit test with hand-made pairs) sums its term alone over the stored active pairs
 // with the same per-pair code (sumStoredPairs).
 #include <cstddef>
@@ -14,7 +15,7 @@ namespace cellsim {
 
 class WorkerPool;
 
-// Lanes the Verlet list is cut into: each lane sums into its own accumulators, reduced in lane order, so the
+// Lanes the slots are cut into: each lane sums into its own accumulators, reduced in lane order, so the
 // result is the same for 1 or 2 threads bit for bit. Two lanes for the two cores this runs on; the cost of a
 // lane on one thread is one extra pass over 3 N accumulators (about 1 % of a step at N_f = 500).
 constexpr int kPairLanes = 2;
@@ -30,7 +31,8 @@ public:
 
 private:
     std::size_t active_ = 0;
-    std::vector<double> lane_acc_;  // lanes 1..kPairLanes-1: drho, fx, fy, each of length N_f, reused
+    std::vector<double> packed_;    // inputs in slot order: x, y, vx, vy, m, rho, mp, each one per slot, reused
+    std::vector<double> lane_acc_;  // per lane: drho, fx, fy, each one per slot, reused
 };
 
 }  // namespace cellsim

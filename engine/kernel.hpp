@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "engine/simd4.hpp"
+
 namespace cellsim {
 
 enum class KernelType { Quartic, CubicSpline, WendlandC2 };
@@ -71,21 +73,45 @@ public:
     KernelValue evaluate(double r) const {
         const double q = r * inv_h_;
         if (q >= 2.0) return {0.0, 0.0};
+        double w = 0;
         switch (K) {
         case KernelType::CubicSpline:
-            if (q < 1.0) return {a_w_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q), a_g_ * (-3.0 + 2.25 * q)};
+            if (q < 1.0) w = a_w_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
             else {
                 const double t = 2.0 - q;
-                return {a_w_ * 0.25 * t * t * t, a_g_ * (-0.75 * t * t / q)};
+                w = a_w_ * 0.25 * t * t * t;
             }
+            break;
         case KernelType::WendlandC2: {
             const double t = 1.0 - 0.5 * q, t3 = t * t * t;
-            return {a_w_ * t3 * t * (2.0 * q + 1.0), a_g_ * (-5.0 * t3)};
+            w = a_w_ * t3 * t * (2.0 * q + 1.0);
+            break;
+        }
+        case KernelType::Quartic:
+            w = a_w_ * (2.0 / 3.0 - 9.0 / 8.0 * q * q + 19.0 / 24.0 * q * q * q - 5.0 / 32.0 * q * q * q * q);
+            break;
+        }
+        return {w, gradFactor<K>(r)};
+    }
+
+    // (dW/dr)/r [m^-4] for r < 2h (the caller applies the support), for one distance (T = double) or four
+    // (T = simd::f64x4, engine/simd4.hpp): one formula for both.
+    template <KernelType K, class T>
+    T gradFactor(T r) const {
+        const T q = r * inv_h_;
+        switch (K) {
+        case KernelType::CubicSpline: {
+            // Both pieces are computed for four lanes; the outer one divides by q, inf at q = 0, never chosen.
+            const T t = 2.0 - q;
+            return simd::select(q < 1.0, a_g_ * (-3.0 + 2.25 * q), a_g_ * (-0.75 * t * t / q));
+        }
+        case KernelType::WendlandC2: {
+            const T t = 1.0 - 0.5 * q;
+            return a_g_ * (-5.0 * (t * t * t));
         }
         case KernelType::Quartic: break;
         }
-        return {a_w_ * (2.0 / 3.0 - 9.0 / 8.0 * q * q + 19.0 / 24.0 * q * q * q - 5.0 / 32.0 * q * q * q * q),
-                a_g_ * (-9.0 / 4.0 + 19.0 / 8.0 * q - 5.0 / 8.0 * q * q)};
+        return a_g_ * (-9.0 / 4.0 + 19.0 / 8.0 * q - 5.0 / 8.0 * q * q);
     }
 
 private:

@@ -24,12 +24,21 @@ void updateVirtualBeads(World& world) {
     }
 }
 
-void NeighbourSearch::serialize(StateArchive& ar) {
+void NeighbourSearch::serialize(StateArchive& ar, World& world) {
     ar.io(valid_);
     ar.io(rebuilds_);
     ar.io(built_h_m_);
     ar.io(skin_m_);
     for (auto* v : {&fluid_x0_, &fluid_y0_, &wall_x0_, &wall_y0_}) ar.io(*v);
+    const bool fluid_list = world.request.fluid_pairs || world.request.fluid_pair_list;
+    if (!ar.saving() && valid_ && fluid_list && fluid_x0_.size() == world.fluid.size()) buildFluidBlocks(world);
+}
+
+void NeighbourSearch::buildFluidBlocks(World& world) {
+    // Band height 1.25 h (about 1.5 lattice spacings at h = 1.2 Delta): the best of 1.25-3.3 h measured in a
+    // 7845-particle lattice, 2.06 evaluated lanes per pair within 2h (2.09 at 1.67 h, 2.26 at 3.3 h).
+    constexpr double kBandHeightPerH = 1.25;
+    block_builder_.build(fluid_x0_, fluid_y0_, world.fluid_pairs, kBandHeightPerH * built_h_m_, world.fluid_blocks);
 }
 
 void NeighbourSearch::update(World& world) {
@@ -129,7 +138,10 @@ void NeighbourSearch::rebuild(World& world) {
         std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
         for (std::size_t a = 0; a < f.size(); ++a) cell_particles_[fill[particle_cell_[a]]++] = static_cast<std::uint32_t>(a);
     }
-    if (fluid_list) buildFluidPairs(world, fluid_cut + skin_m_);
+    if (fluid_list) {
+        buildFluidPairs(world, fluid_cut + skin_m_);
+        buildFluidBlocks(world);
+    }
     if (world.request.contact_pairs)
         buildContactPairs(world, contact_cut + skin_m_, world.request.contact_cutoff_m + skin_m_);
     if (world.request.wall_pairs) buildWallPairs(world, world.request.wall_cutoff_m + skin_m_);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/pair_blocks.hpp"
 #include "engine/state_archive.hpp"
 #include "engine/world.hpp"
 
@@ -29,7 +30,9 @@ public:
 
     void forceRebuild() { valid_ = false; }
     std::uint64_t rebuilds() const { return rebuilds_; }
-    void serialize(StateArchive& ar);  // the list's reference positions (the lists live in the world)
+    // The lists' reference positions (the lists live in the world); loading also rebuilds world.fluid_blocks
+    // from them and the loaded Verlet list, as the build did.
+    void serialize(StateArchive& ar, World& world);
     double skin() const { return skin_m_; }
 
 private:
@@ -38,6 +41,7 @@ private:
     void buildFluidPairs(World& world, double cutoff_m);
     void buildContactPairs(World& world, double cutoff_m, double force_cutoff_m);
     void buildWallPairs(World& world, double cutoff_m);
+    void buildFluidBlocks(World& world);
     void refreshFluidPairs(World& world) const;
     void refreshNearWall(World& world) const;
 
@@ -52,6 +56,7 @@ private:
     int nx_ = 0, ny_ = 0;
     std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
     std::vector<std::uint32_t> near_only_fluid_, near_only_centre_;  // contact pairs beyond the force cutoff
+    PairBlockBuilder block_builder_;
 };
 
 // Recomputes virtual bead positions and velocities (midpoints of the segments, MODEL §1.3) from v*.

@@ -186,7 +186,7 @@ void Simulation::serialize(StateArchive& ar) {
         // positions (configure asks for a rebuild, which would reorder pairs and break bit-exact continuation).
         configureEffects();
     }
-    neighbours_.serialize(ar);
+    neighbours_.serialize(ar, world_);
 }
 
 std::uint64_t Simulation::stateHash() const {

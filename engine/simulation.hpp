@@ -64,6 +64,7 @@ public:
     // The fused fluid pair pass (counted in the forces phase too): its wall time [s] and last active pair count.
     double pairPassSeconds() const { return pair_pass_seconds_; }
     std::size_t activeFluidPairs() const { return pair_pass_.activePairs(); }
+    std::uint64_t neighbourRebuilds() const { return neighbours_.rebuilds(); }
     int threads() const { return pool_ ? pool_->threads() : 1; }
     const WorkerPool* pool() const { return pool_.get(); }
 

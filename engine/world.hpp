@@ -62,6 +62,17 @@ struct FluidPairs {
     std::vector<double> w, grad;       // W [m^-2] (only when requested) and (dW/dr)/r [m^-4]
 };
 
+// The Verlet list regrouped for the fused pair pass (engine/pair_blocks.hpp): the fluid particles laid out in
+// slots, every four consecutive slots a block of near particles (padding slots hold none), and for each slot
+// the blocks that hold a partner in a higher slot. Rebuilt with the Verlet list.
+struct FluidPairBlocks {
+    static constexpr std::uint32_t kEmpty = 0xffffffffu;  // padding slot
+    static constexpr std::size_t kWidth = 4;              // slots per block
+    std::vector<std::uint32_t> slot_particle;  // slot -> fluid particle or kEmpty; size a multiple of kWidth
+    std::vector<std::uint32_t> entry_start;    // slot s: entry_block[entry_start[s] .. entry_start[s + 1])
+    std::vector<std::uint32_t> entry_block;    // block index b, slots kWidth b .. kWidth b + kWidth - 1
+};
+
 // Fluid particle to wall centre pairs; centre c < N_w is wall bead c, c >= N_w is virtual bead c - N_w.
 // The list holds every pair within max(contact cutoff, 2h) + skin at the last rebuild (2h for the near-wall
 // flags); the first force_count of them were within the contact cutoff + skin, the only ones the contact force
@@ -120,6 +131,7 @@ struct World {
     FluidPairTerms pair_terms;
     WorkerPool* pool = nullptr;            // the stepper's threads for per-particle loops (null: one thread)
     FluidPairs fluid_pairs;
+    FluidPairBlocks fluid_blocks;
     ContactPairs contact_pairs;
     WallPairs wall_pairs;
 
