@@ -51,6 +51,7 @@ inline void pairTerms(const Constants& k, S m_a, T m_b, S mp_a, T mp_b, S rho_a,
     }
 }
 
+
 // Per-particle inputs, indexed by particle (stored pairs) or by slot (blocks).
 struct Inputs {
     const double *x, *y, *vx, *vy, *m, *rho, *mp;  // [m], v* [m/s], m [kg], rho* [kg m^-3], m (P + p_b)/rho^2

@@ -50,17 +50,18 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
     // keep each slot's blocks once, in the order of the list (a stamp per block marks the slot that took it).
     count_.assign(ns + 1, 0);
     const std::size_t np = list.list_i.size();
+    pair_low_.resize(np);
+    pair_block_.resize(np);
     for (std::size_t q = 0; q < np; ++q) {
         const std::uint32_t sa = particle_slot_[list.list_i[q]], sb = particle_slot_[list.list_j[q]];
-        ++count_[std::min(sa, sb) + 1];
+        pair_low_[q] = std::min(sa, sb);
+        pair_block_[q] = std::max(sa, sb) / static_cast<std::uint32_t>(W);
+        ++count_[pair_low_[q] + 1];
     }
     for (std::size_t s = 0; s < ns; ++s) count_[s + 1] += count_[s];
     scratch_.resize(np);
     out.entry_start.assign(count_.begin(), count_.end());  // fill cursor per slot, rewritten below
-    for (std::size_t q = 0; q < np; ++q) {
-        const std::uint32_t sa = particle_slot_[list.list_i[q]], sb = particle_slot_[list.list_j[q]];
-        scratch_[out.entry_start[std::min(sa, sb)]++] = std::max(sa, sb) / static_cast<std::uint32_t>(W);
-    }
+    for (std::size_t q = 0; q < np; ++q) scratch_[out.entry_start[pair_low_[q]]++] = pair_block_[q];
     stamp_.assign(ns / W, FluidPairBlocks::kEmpty);
     out.entry_block.reserve(np);
     out.entry_start[0] = 0;
