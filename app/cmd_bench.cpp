@@ -123,7 +123,7 @@ int throughput(bool quick, const std::string& out) {
             std::printf("  (%4.1f%%)", 100 * r.pair_pass_s / total);
             if (r.threads > 1) std::printf("  worker ran %.0f%% of the lanes", 100 * r.worker_lane_share);
             std::printf("\n");
-            if (threads == 1) {  // where the time goes, per step
+            {  // where the time goes, per step
                 const double per_step_us = 1e6 / static_cast<double>(r.steps);
                 std::printf("%8s us/step: total %.1f, neighbours %.1f (%llu rebuilds), pair pass %.1f", "",
                             r.wall_s * per_step_us, r.phase_s[static_cast<std::size_t>(Phase::Neighbours)] * per_step_us,

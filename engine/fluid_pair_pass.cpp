@@ -197,26 +197,33 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
     const int mask = termMask(t);
 
     // Inputs in slot order; padding slots sit far away (every lane against them is masked) with zero mass.
+    // Copying, clearing the lanes' sums and reducing them are independent per slot: split over the threads.
     constexpr double kFarAway_m = 1e20;
     packed_.resize(7 * ns);
+    lane_acc_.resize(static_cast<std::size_t>(kPairLanes) * 3 * ns);
     double* px = packed_.data();
     double *py = px + ns, *pvx = py + ns, *pvy = pvx + ns, *pm = pvy + ns, *prho = pm + ns, *pmp = prho + ns;
-    for (std::size_t s = 0; s < ns; ++s) {
-        const std::uint32_t a = blocks.slot_particle[s];
-        if (a == FluidPairBlocks::kEmpty) {
-            px[s] = py[s] = kFarAway_m;
-            pvx[s] = pvy[s] = pm[s] = pmp[s] = 0.0;
-            prho[s] = 1.0;
-            continue;
+    WorkerPool::forRanges(pool, ns, [&](std::size_t s0, std::size_t s1) {
+        for (std::size_t l = 0; l < kPairLanes * 3; ++l)
+            std::fill(lane_acc_.begin() + static_cast<std::ptrdiff_t>(l * ns + s0),
+                      lane_acc_.begin() + static_cast<std::ptrdiff_t>(l * ns + s1), 0.0);
+        for (std::size_t s = s0; s < s1; ++s) {
+            const std::uint32_t a = blocks.slot_particle[s];
+            if (a == FluidPairBlocks::kEmpty) {
+                px[s] = py[s] = kFarAway_m;
+                pvx[s] = pvy[s] = pm[s] = pmp[s] = 0.0;
+                prho[s] = 1.0;
+                continue;
+            }
+            px[s] = f.x[a];
+            py[s] = f.y[a];
+            pvx[s] = f.vx_pred[a];
+            pvy[s] = f.vy_pred[a];
+            pm[s] = f.mass[a];
+            prho[s] = f.rho_pred[a];
+            pmp[s] = t.pressure_coeff ? t.pressure_coeff[a] : 0.0;
         }
-        px[s] = f.x[a];
-        py[s] = f.y[a];
-        pvx[s] = f.vx_pred[a];
-        pvy[s] = f.vy_pred[a];
-        pm[s] = f.mass[a];
-        prho[s] = f.rho_pred[a];
-        pmp[s] = t.pressure_coeff ? t.pressure_coeff[a] : 0.0;
-    }
+    });
     const Inputs in{px, py, pvx, pvy, pm, prho, pmp};
     const Constants k = constantsOf(world, t);
     const KernelEvaluator kernel(world.kernel, world.smoothing_length_m);
@@ -225,7 +232,6 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
 
     // Lanes cut the slots where the running count of blocks crosses l/kPairLanes of the total, each summing
     // into its own arrays; reduced in lane order below, so 1 or 2 threads give the same bits.
-    lane_acc_.assign(static_cast<std::size_t>(kPairLanes) * 3 * ns, 0.0);
     std::array<std::size_t, kPairLanes + 1> cut{};
     const std::uint32_t total = blocks.entry_start[ns];
     for (int l = 1; l < kPairLanes; ++l) {
@@ -249,23 +255,25 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
         for (int l = 0; l < kPairLanes; ++l) lane(l);
     }
 
-    // Reduce in lane order, back to particle order.
-    const double* acc = lane_acc_.data();
-    for (std::size_t s = 0; s < ns; ++s) {
-        const std::uint32_t a = blocks.slot_particle[s];
-        if (a == FluidPairBlocks::kEmpty) continue;
-        double drho = acc[s], fx = acc[ns + s], fy = acc[2 * ns + s];
-        for (std::size_t l = 1; l < kPairLanes; ++l) {
-            drho += acc[l * 3 * ns + s];
-            fx += acc[l * 3 * ns + ns + s];
-            fy += acc[l * 3 * ns + 2 * ns + s];
+    // Reduce in lane order, back to particle order (each particle has one slot: the ranges never share one).
+    WorkerPool::forRanges(pool, ns, [&](std::size_t s0, std::size_t s1) {
+        const double* acc = lane_acc_.data();
+        for (std::size_t s = s0; s < s1; ++s) {
+            const std::uint32_t a = blocks.slot_particle[s];
+            if (a == FluidPairBlocks::kEmpty) continue;
+            double drho = acc[s], fx = acc[ns + s], fy = acc[2 * ns + s];
+            for (std::size_t l = 1; l < kPairLanes; ++l) {
+                drho += acc[l * 3 * ns + s];
+                fx += acc[l * 3 * ns + ns + s];
+                fy += acc[l * 3 * ns + 2 * ns + s];
+            }
+            if (mask & 1) f.drho[a] += drho;
+            if (mask & 6) {
+                f.fx[a] += fx;
+                f.fy[a] += fy;
+            }
         }
-        if (mask & 1) f.drho[a] += drho;
-        if (mask & 6) {
-            f.fx[a] += fx;
-            f.fy[a] += fy;
-        }
-    }
+    });
     active_ = 0;
     for (std::size_t a : active) active_ += a;
 }
