@@ -34,10 +34,13 @@ public:
     // independent (any cut gives the same result). Half-and-half matches the pair pass's two lanes, so each
     // thread mostly touches the particles whose sums it just wrote (fewer cache lines cross cores); finer
     // chunks were slower (docs/performance.md).
+    // Below kMinSplit items one thread runs the whole loop: waking the worker and waiting for it costs about
+    // as much as a few thousand particles' worth of a simple per-particle loop (docs/performance.md).
+    static constexpr std::size_t kMinSplit = 4096;
     template <class F>
     static void forRanges(WorkerPool* pool, std::size_t n, F&& fn) {
         const int parts = pool ? pool->threads() : 1;
-        if (parts == 1) return fn(std::size_t{0}, n);
+        if (parts == 1 || n < kMinSplit) return fn(std::size_t{0}, n);
         auto lane = [&](int l) {
             fn(n * static_cast<std::size_t>(l) / static_cast<std::size_t>(parts),
                n * static_cast<std::size_t>(l + 1) / static_cast<std::size_t>(parts));
