@@ -23,34 +23,40 @@ struct Constants {
 };
 
 // The terms of one pair (T = double) or of particle a against four partners b (T = f64x4, a's values S =
-// double broadcast): the continuity factor c (drho_a += m_b c, drho_b += m_a c) and the force (fx, fy) on a,
-// minus it on b. Terms are compile-time: C continuity, P pressure, V viscosity (bit 0, 1, 2 of Mask).
-// Swapping a and b flips dx, dy, dvx, dvy and leaves every product and sum bit for bit the same (both
-// commute in IEEE arithmetic), so the pair force is exactly antisymmetric whichever side is a.
+// double broadcast), given g = (dW/dr)/r / H [m^-5] (every term carries mu_b = m_b / H): the density rates
+// drho_a, drho_b and the force (fx, fy) on a, minus it on b. Terms are compile-time: C continuity, P pressure,
+// V viscosity (bit 0, 1, 2 of Mask). The evaluation is latency-bound (one chain from the square root of r^2
+// through the kernel to the sums), so everything that does not need the kernel is formed first and multiplied
+// by g last. Swapping a and b flips dx, dy, dvx, dvy and the pair force is formed from sums and products that
+// commute, so it is antisymmetric whichever side is a.
 template <int Mask, class S, class T>
-inline void pairTerms(const Constants& k, S m_a, T m_b, S mp_a, T mp_b, S rho_a, T rho_b, T dx, T dy, T r2, T grad,
-                      T dvx, T dvy, T& c, T& fx, T& fy) {
+inline void pairTerms(const Constants& k, S m_a, T m_b, S mp_a, T mp_b, S rho_a, T rho_b, T dx, T dy, T r2, T g,
+                      T dvx, T dvy, T& drho_a, T& drho_b, T& fx, T& fy) {
     constexpr bool C = Mask & 1, P = Mask & 2, V = Mask & 4;
-    // MODEL §2.7: v_ab . grad_a W_ab = (v_ab . r_ab) (dW/dr)/r; the same for b (both factors change sign).
-    if constexpr (C) c = (dvx * dx + dvy * dy) * grad * k.inv_H;
+    if constexpr (C) {
+        // MODEL §2.7: v_ab . grad_a W_ab = (v_ab . r_ab) (dW/dr)/r; the same for b (both factors change sign).
+        const T vr = dvx * dx + dvy * dy;
+        drho_a = (m_b * vr) * g;
+        drho_b = (m_a * vr) * g;
+    }
     if constexpr (P || V) {
-        fx = T{};
-        fy = T{};
+        T ax = T{}, ay = T{};
         if constexpr (P) {
             // MODEL §2.6: m_a mu_b ((P_a+p_b)/rho_a^2 + (P_b+p_b)/rho_b^2) = (m_b mp_a + m_a mp_b) / H, along r_ab.
-            const T s = -(m_b * mp_a + m_a * mp_b) * k.inv_H * grad;
-            fx = s * dx;
-            fy = s * dy;
+            const T s = -(m_b * mp_a + m_a * mp_b);
+            ax = s * dx;
+            ay = s * dy;
         }
         if constexpr (V) {
             // MODEL §2.9: r_ab . grad_a W_ab = r^2 (dW/dr)/r (< 0): the force opposes the relative velocity.
-            const T s = m_a * m_b * k.inv_H * k.two_eta * r2 * grad / (rho_a * rho_b * (r2 + k.eps2));
-            fx += s * dvx;
-            fy += s * dvy;
+            const T s = m_a * m_b * k.two_eta * r2 / (rho_a * rho_b * (r2 + k.eps2));
+            ax += s * dvx;
+            ay += s * dvy;
         }
+        fx = ax * g;
+        fy = ay * g;
     }
 }
-
 
 // Per-particle inputs, indexed by particle (stored pairs) or by slot (blocks).
 struct Inputs {
@@ -74,12 +80,12 @@ void storedPairs(const FluidPairs& p, const Constants& k, const Inputs& in, cons
     for (std::size_t q = 0; q < p.count; ++q) {
         const std::uint32_t a = p.i[q], b = p.j[q];
         const double dvx = in.vx[a] - in.vx[b], dvy = in.vy[a] - in.vy[b];
-        double c = 0, fx = 0, fy = 0;
+        double drho_a = 0, drho_b = 0, fx = 0, fy = 0;
         pairTerms<Mask>(k, in.m[a], in.m[b], P ? in.mp[a] : 0.0, P ? in.mp[b] : 0.0, in.rho[a], in.rho[b], p.dx[q],
-                        p.dy[q], p.r2[q], p.grad[q], dvx, dvy, c, fx, fy);
+                        p.dy[q], p.r2[q], p.grad[q] * k.inv_H, dvx, dvy, drho_a, drho_b, fx, fy);
         if constexpr (C) {
-            out.drho[a] += in.m[b] * c;
-            out.drho[b] += in.m[a] * c;
+            out.drho[a] += drho_a;
+            out.drho[b] += drho_b;
         }
         if constexpr (Mask & 6) {
             out.fx[a] += fx;
@@ -97,7 +103,7 @@ constexpr std::array<void (*)(const FluidPairs&, const Constants&, const Inputs&
 }
 
 // ---- Blocks: slots [s0, s1), each against its blocks of four; lanes that are not a partner within 2h in a
-// higher slot get a zero kernel gradient, so they add exactly +0. Returns the pairs within 2h.
+// higher slot get g = 0, so they add exactly +0. Returns the pairs within 2h.
 
 template <KernelType K, int Mask>
 std::size_t blockRange(const FluidPairBlocks& blocks, const KernelEvaluator& kernel, double support2_m2,
@@ -106,7 +112,7 @@ std::size_t blockRange(const FluidPairBlocks& blocks, const KernelEvaluator& ker
     constexpr std::size_t W = FluidPairBlocks::kWidth;
     const std::uint32_t* start = blocks.entry_start.data();
     const std::uint32_t* block = blocks.entry_block.data();
-    const f64x4 support2 = simd::splat(support2_m2);
+    const f64x4 support2 = simd::splat(support2_m2), inv_H = simd::splat(k.inv_H);
     const f64x4 zero{};
     const i64x4 lane{0, 1, 2, 3};
     i64x4 active{};
@@ -123,18 +129,19 @@ std::size_t blockRange(const FluidPairBlocks& blocks, const KernelEvaluator& ker
             const f64x4 dx = xa - simd::load(in.x + j0), dy = ya - simd::load(in.y + j0);
             const f64x4 r2 = dx * dx + dy * dy;
             const i64x4 partner = (r2 < support2) & ((lane + static_cast<std::int64_t>(j0)) > self);
-            const f64x4 grad = simd::keep(partner, kernel.gradFactor<K>(simd::sqrt(r2)));
+            // The mask goes on 1/H, off the square-root chain; other lanes get g = +0 exactly.
+            const f64x4 g = kernel.gradFactor<K>(simd::sqrt(r2), r2) * simd::keep(partner, inv_H);
             active -= partner;  // true lanes are -1
             const f64x4 dvx = C || V ? vxa - simd::load(in.vx + j0) : zero;
             const f64x4 dvy = C || V ? vya - simd::load(in.vy + j0) : zero;
             const f64x4 mb = simd::load(in.m + j0);
             const f64x4 rhob = V ? simd::load(in.rho + j0) : zero + 1.0;
             const f64x4 mpb = P ? simd::load(in.mp + j0) : zero;
-            f64x4 c = zero, fx = zero, fy = zero;
-            pairTerms<Mask>(k, ma, mb, mpa, mpb, rhoa, rhob, dx, dy, r2, grad, dvx, dvy, c, fx, fy);
+            f64x4 dra = zero, drb = zero, fx = zero, fy = zero;
+            pairTerms<Mask>(k, ma, mb, mpa, mpb, rhoa, rhob, dx, dy, r2, g, dvx, dvy, dra, drb, fx, fy);
             if constexpr (C) {
-                drho_a += mb * c;
-                simd::store(out.drho + j0, simd::load(out.drho + j0) + ma * c);
+                drho_a += dra;
+                simd::store(out.drho + j0, simd::load(out.drho + j0) + drb);
             }
             if constexpr (P || V) {
                 fx_a += fx;

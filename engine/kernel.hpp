@@ -91,13 +91,14 @@ public:
             w = a_w_ * (2.0 / 3.0 - 9.0 / 8.0 * q * q + 19.0 / 24.0 * q * q * q - 5.0 / 32.0 * q * q * q * q);
             break;
         }
-        return {w, gradFactor<K>(r)};
+        return {w, gradFactor<K>(r, r * r)};
     }
 
-    // (dW/dr)/r [m^-4] for r < 2h (the caller applies the support), for one distance (T = double) or four
-    // (T = simd::f64x4, engine/simd4.hpp): one formula for both.
+    // (dW/dr)/r [m^-4] at r = sqrt(r2) < 2h (the caller applies the support), for one distance (T = double) or
+    // four (T = simd::f64x4, engine/simd4.hpp): one formula for both. The quartic takes its q^2 from r2, so only
+    // one multiply-add waits for the square root.
     template <KernelType K, class T>
-    T gradFactor(T r) const {
+    T gradFactor(T r, T r2) const {
         const T q = r * inv_h_;
         switch (K) {
         case KernelType::CubicSpline: {
@@ -111,7 +112,7 @@ public:
         }
         case KernelType::Quartic: break;
         }
-        return a_g_ * (-9.0 / 4.0 + 19.0 / 8.0 * q - 5.0 / 8.0 * q * q);
+        return a_g_ * ((-9.0 / 4.0 - 5.0 / 8.0 * (r2 * (inv_h_ * inv_h_))) + 19.0 / 8.0 * q);
     }
 
 private:
