@@ -28,7 +28,7 @@ Runner::Runner(Scene scene, SimulationOptions options)
       limits_(HealthLimits::fromTable(sim_.scene().table("health"),
                                       std::sqrt(sim_.world().bulk_modulus_Pa / sim_.world().rest_density_kg_m3))) {
     last_ = sim_.measure();
-    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_);
+    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_));
 }
 
 void Runner::load(const std::string& path) {
@@ -44,7 +44,7 @@ void Runner::loadBytes(std::vector<std::uint8_t> bytes, const std::string& path)
         throw InputError(path + ": the saved time step " + std::to_string(b.dt_s) + " s exceeds the stability limit " +
                          std::to_string(b.limit_s) + " s (" + b.binding + ")");
     last_ = sim_.measure();
-    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_);
+    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_));
 }
 
 Snapshot Runner::snapshot() const {
@@ -100,7 +100,7 @@ bool Runner::advance(const RunTarget& target) {
     }
     last_ = m;
     if (keep_last_good_ && on_grid)
-        last_good_ = captureState(sim_, protocol_, record_);
+        last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_));
     return !target.reached(sim_, protocol_);
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/input_error.hpp"
@@ -13,6 +14,12 @@ namespace cellsim {
 class StateArchive {
 public:
     static StateArchive writer() { return StateArchive(true, {}); }
+    // A writer that fills `buffer` from its start, keeping its capacity (a state captured every sample
+    // reuses the previous one's memory instead of growing a new buffer through a dozen reallocations).
+    static StateArchive writer(std::vector<std::uint8_t> buffer) {
+        buffer.clear();
+        return StateArchive(true, std::move(buffer));
+    }
     static StateArchive reader(std::vector<std::uint8_t> bytes, std::string source) {
         StateArchive a(false, std::move(bytes));
         a.source_ = std::move(source);
@@ -20,6 +27,7 @@ public:
     }
     bool saving() const { return saving_; }
     const std::vector<std::uint8_t>& bytes() const { return bytes_; }
+    std::vector<std::uint8_t> release() && { return std::move(bytes_); }
     bool atEnd() const { return pos_ == bytes_.size(); }
 
     template <class T>

@@ -13,12 +13,13 @@ constexpr char kMagic[8] = {'C', 'E', 'L', 'L', 'S', 'T', 'A', 'T'};
 constexpr std::size_t kHeader = 8 + 4 + 8 + 8;
 }  // namespace
 
-std::vector<std::uint8_t> captureState(Simulation& sim, Protocol& protocol, HealthRecord& health) {
-    StateArchive ar = StateArchive::writer();
+std::vector<std::uint8_t> captureState(Simulation& sim, Protocol& protocol, HealthRecord& health,
+                                       std::vector<std::uint8_t> reuse) {
+    StateArchive ar = StateArchive::writer(std::move(reuse));
     sim.serialize(ar);
     protocol.serialize(ar);
     health.serialize(ar);
-    return ar.bytes();
+    return std::move(ar).release();
 }
 
 void saveState(const std::string& path, Simulation& sim, Protocol& protocol, HealthRecord& health) {

@@ -13,7 +13,9 @@ namespace cellsim {
 constexpr std::uint32_t kStateFormatVersion = 3;
 
 // The serialized payload of a run: simulation, protocol and health record (what follows a state file's header).
-std::vector<std::uint8_t> captureState(Simulation& sim, Protocol& protocol, HealthRecord& health);
+// The state as bytes; `reuse` lends its memory (pass the previous capture to overwrite it).
+std::vector<std::uint8_t> captureState(Simulation& sim, Protocol& protocol, HealthRecord& health,
+                                       std::vector<std::uint8_t> reuse = {});
 void writeStateFile(const std::string& path, const std::vector<std::uint8_t>& payload);
 
 void saveState(const std::string& path, Simulation& sim, Protocol& protocol, HealthRecord& health);
