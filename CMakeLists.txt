@@ -13,9 +13,9 @@ add_compile_options(-Wall -Wextra -ffp-contract=off)
 option(CELLSIM_NATIVE "Optimise for the building machine's CPU (-march=native): about 25 % faster here" ON)
 if(CELLSIM_NATIVE)
   add_compile_options(-march=native)
-elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # Without AVX, GCC notes that passing a 32-byte vector (engine/simd4.hpp) differs from the AVX calling
-  # convention; those functions are inline and never cross a library boundary.
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # Without AVX, GCC and Clang note that passing a 32-byte vector (engine/simd4.hpp) differs from the AVX
+  # calling convention; those functions are inline and never cross a library boundary.
   add_compile_options(-Wno-psabi)
 endif()
 option(CELLSIM_FUZZ "Build the libFuzzer targets (clang): instruments everything with ASan/UBSan" OFF)

@@ -32,8 +32,18 @@ void NeighbourSearch::serialize(StateArchive& ar, World& world) {
     ar.io(built_h_m_);
     ar.io(skin_m_);
     for (auto* v : {&fluid_x0_, &fluid_y0_, &wall_x0_, &wall_y0_}) ar.io(*v);
+    if (ar.saving()) return;
+    // The blocks are rebuilt from what was read: refuse what the build could never have saved.
     const bool fluid_list = world.request.fluid_pairs || world.request.fluid_pair_list;
-    if (!ar.saving() && valid_ && fluid_list && fluid_x0_.size() == world.fluid.size()) buildFluidBlocks(world);
+    if (!valid_ || !fluid_list || fluid_x0_.size() != world.fluid.size()) return;
+    if (!(std::isfinite(built_h_m_) && built_h_m_ > 0) || fluid_y0_.size() != fluid_x0_.size())
+        ar.fail("neighbour list reference: bad smoothing length or position arrays");
+    constexpr double kFar_m = 1e6;  // any real position is within metres; this keeps the band arithmetic finite
+    for (std::size_t a = 0; a < fluid_x0_.size(); ++a)
+        if (!(std::abs(fluid_x0_[a]) < kFar_m && std::abs(fluid_y0_[a]) < kFar_m))
+            ar.fail("neighbour list reference: position of fluid particle " + std::to_string(a) +
+                    " not finite or beyond 1e6 m");
+    buildFluidBlocks(world);
 }
 
 void NeighbourSearch::buildFluidBlocks(World& world) {

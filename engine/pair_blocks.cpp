@@ -17,7 +17,12 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
     }
     // Bands along y, sorted by x within a band: the lattice is laid out row by row (engine/setup.cpp), so the
     // slots follow the particle order closely and the per-step copy into slot order reads memory in runs.
-    const double ymin = *std::min_element(y_m.begin(), y_m.end());
+    const auto [ylo, yhi] = std::minmax_element(y_m.begin(), y_m.end());
+    const double ymin = *ylo;
+    // At most a few bands per particle (any height pairs correctly; a fluid spread thin must not ask for
+    // gigabytes of band counters), as the cell grid bounds its cells.
+    const double max_bands = 4.0 * static_cast<double>(n) + 1024.0;
+    if ((*yhi - ymin) / band_height_m > max_bands) band_height_m = (*yhi - ymin) / max_bands;
     band_.resize(n);
     std::int64_t bands = 0;
     for (std::size_t a = 0; a < n; ++a) {

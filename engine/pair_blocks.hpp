@@ -17,7 +17,8 @@ namespace cellsim {
 
 class PairBlockBuilder {
 public:
-    // x_m, y_m: fluid positions when the list was built [m]; band_height_m > 0.
+    // x_m, y_m: fluid positions when the list was built [m], finite; band_height_m > 0 (raised if the fluid
+    // spans more than 4 n + 1024 bands).
     void build(const std::vector<double>& x_m, const std::vector<double>& y_m, const FluidPairs& list,
                double band_height_m, FluidPairBlocks& out);
 

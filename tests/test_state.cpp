@@ -2,15 +2,19 @@
 // uninterrupted run bit for bit; damaged files are refused with a clear message.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <thread>
 
 #include "engine/input_error.hpp"
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
+#include "engine/state_file.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;
@@ -122,4 +126,40 @@ TEST_CASE("determinism: threads inside a step (numerics.threads = 1, 2, 3) give 
     const std::uint64_t one = hashWith(1);
     CHECK(hashWith(2) == one);
     CHECK(hashWith(3) == one);
+}
+
+TEST_CASE("a state whose neighbour-list reference position is not finite is refused (the pair blocks are rebuilt from it)") {
+    Runner r(freshScene());
+    // Right after the first build the reference positions are the initial ones, and the neighbour search is
+    // saved last of the simulation (only the protocol and the health record, which hold no positions, follow):
+    // the last copy of particle 0's initial x in the bytes is a reference position (of particle 0 or of one in
+    // the same lattice column).
+    const double x0 = r.sim().world().fluid.x[0];
+    r.sim().run(1);
+    HealthRecord record = r.health();
+    const std::vector<std::uint8_t> payload0 = captureState(r.sim(), r.protocol(), record);
+    std::vector<std::uint8_t> payload = payload0;
+    std::uint8_t pattern[8];
+    std::memcpy(pattern, &x0, 8);
+    const auto it = std::find_end(payload.begin(), payload.end(), pattern, pattern + 8);
+    REQUIRE(it != payload.end());
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::memcpy(&*it, &nan, 8);
+    // A state file's bytes: magic, format version, payload length and checksum, payload.
+    auto framed = [](const std::vector<std::uint8_t>& p) {
+        std::vector<std::uint8_t> f(28 + p.size());
+        const std::uint64_t n = p.size(), sum = fnv1a64(p.data(), p.size());
+        std::memcpy(f.data(), "CELLSTAT", 8);
+        std::memcpy(f.data() + 8, &kStateFormatVersion, 4);
+        std::memcpy(f.data() + 12, &n, 8);
+        std::memcpy(f.data() + 20, &sum, 8);
+        if (!p.empty()) std::memcpy(f.data() + 28, p.data(), p.size());
+        return f;
+    };
+    Runner target(freshScene());
+    CHECK_THROWS_WITH_AS(target.loadBytes(framed(payload), "nan.state"),
+                         doctest::Contains("neighbour list reference: position of fluid particle"), InputError);
+    // The untouched payload loads (the framing above is right).
+    Runner good(freshScene());
+    CHECK_NOTHROW(good.loadBytes(framed(payload0), "good.state"));
 }
