@@ -87,7 +87,7 @@ Result measure(int n_fluid, int threads, std::uint64_t steps) {
     return r;
 }
 
-int throughput(bool quick, const std::string& out) {
+int throughput(bool quick, int repeat, const std::string& out) {
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec || !fs::is_directory(out)) throw InputError("--out " + out + ": cannot create directory");
@@ -95,6 +95,9 @@ int throughput(bool quick, const std::string& out) {
     csv << "n_fluid,threads,particle_steps_per_s,ns_per_pair,steps,wall_s,fluid_pairs,speedup";
     for (int p = 0; p < kPhaseCount; ++p) csv << ",share_" << phaseName(static_cast<Phase>(p));
     csv << ",share_pair_pass,worker_lane_share\n";
+    if (repeat > 1)
+        std::printf("best of %d runs per row, 1 and 2 threads alternated (a single run scatters with the load)\n",
+                    repeat);
     std::printf("%8s %8s %14s %9s %8s %8s  phase shares: predict neighbours density forces integrate transport "
                 "(pair pass, part of forces)\n",
                 "n_fluid", "threads", "part-steps/s", "ns/pair", "steps", "speedup");
@@ -102,9 +105,16 @@ int throughput(bool quick, const std::string& out) {
         quick ? std::vector<std::pair<int, std::uint64_t>>{{500, 1000}, {2000, 200}}
               : std::vector<std::pair<int, std::uint64_t>>{{500, 5000}, {2000, 1500}, {8000, 400}};
     for (const auto& [n, steps] : runs) {
+        std::array<Result, 2> best;
+        for (int rep = 0; rep < repeat; ++rep)
+            for (int t = 0; t < 2; ++t) {
+                Result r = measure(n, t + 1, steps);
+                if (rep == 0 || r.wall_s < best[static_cast<std::size_t>(t)].wall_s)
+                    best[static_cast<std::size_t>(t)] = std::move(r);
+            }
         double one_thread_pps = 0;
         for (int threads : {1, 2}) {
-            const Result r = measure(n, threads, steps);
+            const Result& r = best[static_cast<std::size_t>(threads - 1)];
             const double pps = r.n_fluid * static_cast<double>(r.steps) / r.wall_s;
             if (threads == 1) one_thread_pps = pps;
             const double speedup = pps / one_thread_pps;
@@ -146,14 +156,18 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     bench->require_subcommand(1);
     const std::function<int()> accuracy = addBenchAccuracyCommand(*bench);
     auto quick = std::make_shared<bool>(false);
+    auto repeat = std::make_shared<int>(1);
     auto out = std::make_shared<std::string>();
     CLI::App* tp = bench->add_subcommand("throughput", "full cell step at N_f = 500, 2000, 8000: particle-steps per second");
     tp->add_flag("--quick", *quick, "two short points (CI)");
+    tp->add_option("--repeat", *repeat, "runs per row, the fastest kept (1 and 2 threads alternated)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100));
     tp->add_option("--out", *out, "output directory (throughput.csv)")->required();
-    return [tp, quick, out, accuracy]() -> int {
+    return [tp, quick, repeat, out, accuracy]() -> int {
         if (!tp->parsed()) return accuracy();
         try {
-            return throughput(*quick, *out);
+            return throughput(*quick, *repeat, *out);
         } catch (const InputError& e) {
             std::cerr << "cellsim bench: error: " << e.what() << "\n";
             return 2;

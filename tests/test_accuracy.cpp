@@ -361,3 +361,46 @@ TEST_CASE("cellsim run --preset prints the expected error, records the preset, a
     CHECK(runCli("run --scene fresh_cell --preset fast --until 1e-7 --out " + bad.string() + " 2> /dev/null") == 2);
     CHECK(!fs::exists(bad));  // bad input writes nothing
 }
+
+TEST_CASE("cellsim bench throughput --quick: one row per point and thread count, each consistent with its run") {
+    namespace fs = std::filesystem;
+    const fs::path out = fs::path(CELLSIM_TEST_OUTPUT_DIR) / "bench_throughput_quick";
+    fs::remove_all(out);
+    REQUIRE(runCli("bench throughput --quick --repeat 2 --out " + out.string() + " > " + out.string() + ".log 2>&1") ==
+            0);
+    const CsvTable t = readCsv((out / "throughput.csv").string());
+    REQUIRE(t.rows.size() == 4);
+    auto at = [&](std::size_t r, const char* c) {
+        REQUIRE(t.column(c) >= 0);
+        return t.rows[r][static_cast<std::size_t>(t.column(c))];
+    };
+    const double steps[] = {1000, 1000, 200, 200}, threads[] = {1, 2, 1, 2};
+    for (std::size_t r = 0; r < 4; ++r) {
+        CAPTURE(r);
+        CHECK(at(r, "steps") == steps[r]);
+        CHECK(at(r, "threads") == threads[r]);
+        CHECK(at(r, "n_fluid") == doctest::Approx(r < 2 ? 500 : 2000).epsilon(0.02));  // the lattice's count
+        // The columns follow from each other (printed to 6 digits, hence 1e-5): N_f steps / wall time, and
+        // wall time over steps times active pairs.
+        const double wall = at(r, "wall_s");
+        REQUIRE(wall > 0);
+        CHECK(at(r, "particle_steps_per_s") == doctest::Approx(at(r, "n_fluid") * steps[r] / wall).epsilon(1e-5));
+        CHECK(at(r, "ns_per_pair") ==
+              doctest::Approx(wall / (steps[r] * at(r, "fluid_pairs")) * 1e9).epsilon(1e-5));
+        // A square lattice at h = 1.2 Delta has 20 neighbours within 2h (shells at 1, sqrt 2, 2, sqrt 5 Delta):
+        // 10 pairs per particle inside, fewer at the edge (the settled fluid is ~1.5 % denser: no new shell).
+        CHECK(at(r, "fluid_pairs") / at(r, "n_fluid") > 6);
+        CHECK(at(r, "fluid_pairs") / at(r, "n_fluid") <= 10.2);
+        double shares = 0;
+        for (const char* c : {"share_predict", "share_neighbours", "share_density", "share_forces", "share_integrate",
+                              "share_transport"})
+            shares += at(r, c);
+        CHECK(shares == doctest::Approx(1.0).epsilon(1e-4));  // the phases cover the step
+    }
+    CHECK(at(0, "speedup") == 1.0);
+    // Timings are printed, never asserted; a bad option is refused and writes nothing.
+    const fs::path bad = fs::path(CELLSIM_TEST_OUTPUT_DIR) / "bench_throughput_bad";
+    fs::remove_all(bad);
+    CHECK(runCli("bench throughput --quick --repeat 0 --out " + bad.string() + " > /dev/null 2>&1") == 2);
+    CHECK(!fs::exists(bad));
+}
