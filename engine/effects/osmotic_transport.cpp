@@ -93,7 +93,10 @@ private:
         double length = 0;
         for (std::size_t k = 0; k < w.size(); ++k) {
             const std::size_t k1 = (k + 1 == w.size()) ? 0 : k + 1;
-            length += std::hypot(w.x[k1] - w.x[k], w.y[k1] - w.y[k]);
+            // sqrt of the squares, not std::hypot (several times slower, every step): bead spacings are
+            // micrometres, far from overflow or underflow.
+            const double dx = w.x[k1] - w.x[k], dy = w.y[k1] - w.y[k];
+            length += std::sqrt(dx * dx + dy * dy);
         }
         return length;
     }

@@ -62,7 +62,8 @@ private:
         const auto& p = world.fluid_pairs;
         for (std::size_t q = 0; q < p.list_i.size(); ++q) {
             const std::uint32_t a = p.list_i[q], b = p.list_j[q];
-            const double r = std::hypot(f.x[a] - f.x[b], f.y[a] - f.y[b]);
+            const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
+            const double r = std::sqrt(dx * dx + dy * dy);  // not std::hypot: slower, and micrometres cannot overflow
             const double wo = k_old(r).w, wn = k_new(r).w;
             sum_old_[a] += f.mass[b] * wo;
             sum_old_[b] += f.mass[a] * wo;
