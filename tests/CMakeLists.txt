@@ -25,6 +25,7 @@ doctest_discover_tests(hard_tests PROPERTIES LABELS hard)
 
 add_subdirectory(output)
 add_subdirectory(accuracy)
+add_subdirectory(bench)
 if(CELLSIM_WITH_GL)
   add_subdirectory(render)
   # The picture commands end to end (needs the renderer in the binary).
