@@ -30,7 +30,6 @@ inline f64x4 sqrt(f64x4 v) {
     return f64x4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
 #endif
 }
-inline double sqrt(double v) { return std::sqrt(v); }
 
 // Lane-wise choice; both sides are computed, so a discarded one may be inf (never read).
 inline f64x4 select(i64x4 mask, f64x4 a, f64x4 b) {

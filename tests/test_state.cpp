@@ -145,21 +145,17 @@ TEST_CASE("a state whose neighbour-list reference position is not finite is refu
     REQUIRE(it != payload.end());
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::memcpy(&*it, &nan, 8);
-    // A state file's bytes: magic, format version, payload length and checksum, payload.
-    auto framed = [](const std::vector<std::uint8_t>& p) {
-        std::vector<std::uint8_t> f(28 + p.size());
-        const std::uint64_t n = p.size(), sum = fnv1a64(p.data(), p.size());
-        std::memcpy(f.data(), "CELLSTAT", 8);
-        std::memcpy(f.data() + 8, &kStateFormatVersion, 4);
-        std::memcpy(f.data() + 12, &n, 8);
-        std::memcpy(f.data() + 20, &sum, 8);
-        if (!p.empty()) std::memcpy(f.data() + 28, p.data(), p.size());
-        return f;
-    };
+    // Written as state files by the project's own writer (header, length, checksum), so only the payload differs.
+    const fs::path bad = cellsim::test::scratchPath("cellsim_state_nan.state");
+    const fs::path good_file = cellsim::test::scratchPath("cellsim_state_nan_good.state");
+    writeStateFile(bad.string(), payload);
+    writeStateFile(good_file.string(), payload0);
     Runner target(freshScene());
-    CHECK_THROWS_WITH_AS(target.loadBytes(framed(payload), "nan.state"),
+    CHECK_THROWS_WITH_AS(target.load(bad.string()),
                          doctest::Contains("neighbour list reference: position of fluid particle"), InputError);
-    // The untouched payload loads (the framing above is right).
+    // The untouched payload loads.
     Runner good(freshScene());
-    CHECK_NOTHROW(good.loadBytes(framed(payload0), "good.state"));
+    CHECK_NOTHROW(good.load(good_file.string()));
+    fs::remove(bad);
+    fs::remove(good_file);
 }
