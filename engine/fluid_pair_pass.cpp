@@ -199,18 +199,27 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
     auto& f = world.fluid;
     const FluidPairBlocks& blocks = world.fluid_blocks;
     const std::size_t ns = blocks.slot_particle.size();
-    if (blocks.entry_start.size() != ns + 1 || ns < f.size())
+    if (blocks.entry_start.size() != ns + 1 || ns < f.size() || blocks.particle_slot.size() != f.size() ||
+        blocks.half_slot > ns)
         throw std::logic_error("fluid pair pass: the pair blocks were not built with the Verlet list");
     const int mask = termMask(t);
 
     // Inputs in slot order; padding slots sit far away (every lane against them is masked) with zero mass.
-    // Copying, clearing the lanes' sums and reducing them are independent per slot: split over the threads.
     constexpr double kFarAway_m = 1e20;
     packed_.resize(7 * ns);
     lane_acc_.resize(static_cast<std::size_t>(kPairLanes) * 3 * ns);
     double* px = packed_.data();
     double *py = px + ns, *pvx = py + ns, *pvy = pvx + ns, *pm = pvy + ns, *prho = pm + ns, *pmp = prho + ns;
-    WorkerPool::forRanges(pool, ns, [&](std::size_t s0, std::size_t s1) {
+    // The lanes split the slots at half_slot, where the per-particle loops split the particles (N_f/2): each
+    // thread copies, clears and sums the slots of the particles it owns in the other loops of the step.
+    static_assert(kPairLanes == 2, "the lanes are the two halves of the particles");
+    const std::array<std::size_t, kPairLanes + 1> cut{0, blocks.half_slot, ns};
+    auto bySlotLanes = [&](auto&& fn) {
+        if (!pool || pool->threads() == 1 || f.size() < WorkerPool::kMinSplit) return fn(std::size_t{0}, ns);
+        auto lane = [&](int l) { fn(cut[static_cast<std::size_t>(l)], cut[static_cast<std::size_t>(l) + 1]); };
+        pool->run(kPairLanes, lane);
+    };
+    bySlotLanes([&](std::size_t s0, std::size_t s1) {
         for (std::size_t l = 0; l < kPairLanes * 3; ++l)
             std::fill(lane_acc_.begin() + static_cast<std::ptrdiff_t>(l * ns + s0),
                       lane_acc_.begin() + static_cast<std::ptrdiff_t>(l * ns + s1), 0.0);
@@ -237,18 +246,7 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
     const double support2 = 4.0 * world.smoothing_length_m * world.smoothing_length_m;
     const BlockFn range = selectBlockFn(world.kernel, mask);
 
-    // Lanes cut the slots where the running count of blocks crosses l/kPairLanes of the total, each summing
-    // into its own arrays; reduced in lane order below, so 1 or 2 threads give the same bits.
-    std::array<std::size_t, kPairLanes + 1> cut{};
-    const std::uint32_t total = blocks.entry_start[ns];
-    for (int l = 1; l < kPairLanes; ++l) {
-        const std::uint32_t goal = static_cast<std::uint32_t>(std::uint64_t{total} * static_cast<std::uint64_t>(l) /
-                                                              kPairLanes);
-        cut[static_cast<std::size_t>(l)] = static_cast<std::size_t>(
-            std::lower_bound(blocks.entry_start.begin(), blocks.entry_start.end() - 1, goal) -
-            blocks.entry_start.begin());
-    }
-    cut[kPairLanes] = ns;
+    // Each lane sums into its own arrays; reduced in lane order below, so 1 or 2 threads give the same bits.
     std::array<std::size_t, kPairLanes> active{};
     auto lane = [&](int l) {
         double* acc = lane_acc_.data() + static_cast<std::size_t>(l) * 3 * ns;
@@ -262,12 +260,11 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
         for (int l = 0; l < kPairLanes; ++l) lane(l);
     }
 
-    // Reduce in lane order, back to particle order (each particle has one slot: the ranges never share one).
-    WorkerPool::forRanges(pool, ns, [&](std::size_t s0, std::size_t s1) {
+    // Reduce in lane order, back to particle order, split over the particles like every per-particle loop.
+    WorkerPool::forRanges(pool, f.size(), [&](std::size_t a0, std::size_t a1) {
         const double* acc = lane_acc_.data();
-        for (std::size_t s = s0; s < s1; ++s) {
-            const std::uint32_t a = blocks.slot_particle[s];
-            if (a == FluidPairBlocks::kEmpty) continue;
+        for (std::size_t a = a0; a < a1; ++a) {
+            const std::size_t s = blocks.particle_slot[a];
             double drho = acc[s], fx = acc[ns + s], fy = acc[2 * ns + s];
             for (std::size_t l = 1; l < kPairLanes; ++l) {
                 drho += acc[l * 3 * ns + s];

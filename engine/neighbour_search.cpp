@@ -66,10 +66,15 @@ bool NeighbourSearch::movedTooFar(const World& world) const {
     const double limit2 = 0.25 * skin_m_ * skin_m_;
     const auto& f = world.fluid;
     if (f.size() != fluid_x0_.size() || world.wall.size() != wall_x0_.size()) return true;
-    for (std::size_t a = 0; a < f.size(); ++a) {
-        const double dx = f.x[a] - fluid_x0_[a], dy = f.y[a] - fluid_y0_[a];
-        if (dx * dx + dy * dy > limit2) return true;
-    }
+    // Split like the per-particle loops (each thread reads the positions it wrote); any order finds the same.
+    const int fluid_moved = WorkerPool::sumHalves<int>(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
+        for (std::size_t a = a0; a < a1; ++a) {
+            const double dx = f.x[a] - fluid_x0_[a], dy = f.y[a] - fluid_y0_[a];
+            if (dx * dx + dy * dy > limit2) return 1;
+        }
+        return 0;
+    });
+    if (fluid_moved) return true;
     const auto& w = world.wall;
     for (std::size_t k = 0; k < w.size(); ++k) {
         const double dx = w.x[k] - wall_x0_[k], dy = w.y[k] - wall_y0_[k];

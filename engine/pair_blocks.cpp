@@ -11,6 +11,8 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
     const std::size_t n = x_m.size();
     out.slot_particle.clear();
     out.entry_block.clear();
+    out.particle_slot.clear();
+    out.half_slot = 0;
     if (n == 0) {
         out.entry_start.assign(1, 0);
         return;
@@ -40,12 +42,14 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
         std::sort(order_.begin() + count_[b], order_.begin() + count_[b + 1], [&](std::uint32_t p, std::uint32_t q) {
             return x_m[p] != x_m[q] ? x_m[p] < x_m[q] : p < q;
         });
-    particle_slot_.resize(n);
+    auto& particle_slot = out.particle_slot;
+    particle_slot.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
         const std::uint32_t a = order_[k];
         if (k > 0 && band_[a] != band_[order_[k - 1]])
             while (out.slot_particle.size() % W) out.slot_particle.push_back(FluidPairBlocks::kEmpty);
-        particle_slot_[a] = static_cast<std::uint32_t>(out.slot_particle.size());
+        if (k == n / 2) out.half_slot = out.slot_particle.size();
+        particle_slot[a] = static_cast<std::uint32_t>(out.slot_particle.size());
         out.slot_particle.push_back(a);
     }
     while (out.slot_particle.size() % W) out.slot_particle.push_back(FluidPairBlocks::kEmpty);
@@ -58,7 +62,7 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
     pair_low_.resize(np);
     pair_block_.resize(np);
     for (std::size_t q = 0; q < np; ++q) {
-        const std::uint32_t sa = particle_slot_[list.list_i[q]], sb = particle_slot_[list.list_j[q]];
+        const std::uint32_t sa = particle_slot[list.list_i[q]], sb = particle_slot[list.list_j[q]];
         pair_low_[q] = std::min(sa, sb);
         pair_block_[q] = std::max(sa, sb) / static_cast<std::uint32_t>(W);
         ++count_[pair_low_[q] + 1];

@@ -23,7 +23,7 @@ public:
                double band_height_m, FluidPairBlocks& out);
 
 private:
-    std::vector<std::uint32_t> order_, particle_slot_, count_, scratch_, stamp_, pair_low_, pair_block_;
+    std::vector<std::uint32_t> order_, count_, scratch_, stamp_, pair_low_, pair_block_;
     std::vector<std::int64_t> band_;
 };
 

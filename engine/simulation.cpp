@@ -123,9 +123,13 @@ void Simulation::step() {
         phase_seconds_[static_cast<std::size_t>(Phase::Neighbours)] += secondsSince(t0);
     }
     auto& f = world_.fluid;
-    std::fill(f.fx.begin(), f.fx.end(), 0.0);
-    std::fill(f.fy.begin(), f.fy.end(), 0.0);
-    std::fill(f.drho.begin(), f.drho.end(), 0.0);
+    // Split like every per-particle loop, so each half of the arrays stays in its thread's cache.
+    WorkerPool::forRanges(pool_.get(), f.size(), [&](std::size_t a0, std::size_t a1) {
+        std::fill(f.fx.begin() + static_cast<std::ptrdiff_t>(a0), f.fx.begin() + static_cast<std::ptrdiff_t>(a1), 0.0);
+        std::fill(f.fy.begin() + static_cast<std::ptrdiff_t>(a0), f.fy.begin() + static_cast<std::ptrdiff_t>(a1), 0.0);
+        std::fill(f.drho.begin() + static_cast<std::ptrdiff_t>(a0), f.drho.begin() + static_cast<std::ptrdiff_t>(a1),
+                  0.0);
+    });
     auto& w = world_.wall;
     std::fill(w.fx.begin(), w.fx.end(), 0.0);
     std::fill(w.fy.begin(), w.fy.end(), 0.0);

@@ -1,22 +1,36 @@
 #include "engine/turgor.hpp"
 
+#include "engine/worker_pool.hpp"
+
 namespace cellsim {
+
+namespace {
+
+struct VolumeSums {
+    double pv = 0, v = 0, pv_all = 0, v_all = 0;  // [Pa m^3], [m^3]: away from the wall, and of all particles
+    VolumeSums operator+(const VolumeSums& o) const { return {pv + o.pv, v + o.v, pv_all + o.pv_all, v_all + o.v_all}; }
+};
+
+}  // namespace
 
 double interiorTurgor(const World& world) {
     const auto& f = world.fluid;
     const bool have_flags = f.near_wall.size() == f.size();
-    double pv = 0, v = 0, pv_all = 0, v_all = 0;
-    for (std::size_t a = 0; a < f.size(); ++a) {
-        const double vol = f.mass[a] / f.rho_pred[a];
-        pv_all += vol * f.pressure[a];
-        v_all += vol;
-        if (have_flags && !f.near_wall[a]) {
-            pv += vol * f.pressure[a];
-            v += vol;
+    const VolumeSums s = WorkerPool::sumHalves<VolumeSums>(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
+        VolumeSums h;
+        for (std::size_t a = a0; a < a1; ++a) {
+            const double vol = f.mass[a] / f.rho_pred[a];
+            h.pv_all += vol * f.pressure[a];
+            h.v_all += vol;
+            if (have_flags && !f.near_wall[a]) {
+                h.pv += vol * f.pressure[a];
+                h.v += vol;
+            }
         }
-    }
-    if (v > 0) return pv / v;
-    return v_all > 0 ? pv_all / v_all : 0.0;
+        return h;
+    });
+    if (s.v > 0) return s.pv / s.v;
+    return s.v_all > 0 ? s.pv_all / s.v_all : 0.0;
 }
 
 }  // namespace cellsim

@@ -9,6 +9,13 @@ namespace {
 // docs/performance.md); the yields in relax() keep the spin from taking a busy machine's core.
 constexpr int kSpinPolls = 20000;
 
+// Polls the caller waits, after its own lane, for a worker to take the lane meant for it before running it
+// itself (about 10 us here: 252 pauses of 19 ns and 4 yields of 1.2 us). A lane that always goes to the
+// same thread keeps its particles' cache lines on that core from one loop to the next; when the caller took
+// whichever lane it reached first, the halves of the arrays changed cores between loops and two threads ran
+// slower than one at N_f = 8000 (docs/performance.md, fourth round).
+constexpr int kStealPolls = 256;
+
 // One poll of a spin: a pause, and every 64th poll a yield, so that on a busy machine a spinning thread hands
 // its core to whatever else is runnable there (often the caller itself) instead of taking it from it.
 inline void relax(int polls) {
@@ -59,16 +66,22 @@ void WorkerPool::runRaw(int lanes, LaneFn fn, void* ctx) {
     ctx_ = ctx;
     done_.store(0, std::memory_order_relaxed);
     const std::uint32_t generation = generationOf(claim_.load(std::memory_order_relaxed)) + 1;
-    // Publishes fn_, ctx_ and done_ = 0 with the new generation and lane count.
-    claim_.store((static_cast<std::uint64_t>(generation) << 32) | (static_cast<std::uint64_t>(lanes) << 16),
+    // Publishes fn_, ctx_ and done_ = 0 with the new generation and lane count. Lane 0 is the caller's own,
+    // so the workers' claims start at lane 1.
+    claim_.store((static_cast<std::uint64_t>(generation) << 32) | (static_cast<std::uint64_t>(lanes) << 16) | 1u,
                  std::memory_order_release);
     claim_.notify_all();
     lanes_run_.fetch_add(static_cast<std::uint64_t>(lanes), std::memory_order_relaxed);
-    while (claimAndRun(generation, false)) {
-    }
+    fn(ctx, 0);
+    done_.fetch_add(1, std::memory_order_acq_rel);
     for (int polls = 0;; ++polls) {
         const int d = done_.load(std::memory_order_acquire);
         if (d == lanes) return;
+        // A worker that has not taken its lane by now is asleep or descheduled: run the lane here rather
+        // than wait for it (the result is the same, only that lane's data moves to this core).
+        if (polls >= kStealPolls)
+            while (claimAndRun(generation, false)) {
+            }
         if (polls < kSpinPolls) {
             relax(polls);
         } else {

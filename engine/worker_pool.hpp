@@ -1,10 +1,12 @@
 #pragma once
 // A persistent pool of worker threads for the data-parallel loops of one step: the threads are started once
 // with the simulation, so a step pays a wake-up, never a thread start or an allocation.
-// run(lanes, fn) calls fn(lane) once for every lane in [0, lanes) and returns when all are done. Lanes are
-// claimed dynamically (the caller takes part), so a worker the machine has not scheduled yet costs nothing:
-// the caller runs its lane too. Callers give every lane its own outputs and reduce them in lane order, so which
+// run(lanes, fn) calls fn(lane) once for every lane in [0, lanes) and returns when all are done. The caller
+// runs lane 0 and the workers claim the others, so with one lane per thread the same part of every loop runs
+// on the same core step after step; a worker that has not claimed its lane shortly after the caller finished
+// (asleep, or not scheduled on a busy machine) has it run by the caller instead. Callers give every lane its own outputs and reduce them in lane order, so which
 // thread ran a lane never changes a result (docs/determinism.md).
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -46,6 +48,26 @@ public:
                n * static_cast<std::size_t>(l + 1) / static_cast<std::size_t>(parts));
         };
         pool->run(parts, lane);
+    }
+
+    // partial(0, n/2) + partial(n/2, n): a sum over [0, n) always taken as these two halves, so its bits do
+    // not depend on the thread count; with two or more threads (and n >= kMinSplit) each half is summed by the
+    // thread that owns it in forRanges, so the caller does not pull the worker's half into its cache (on the
+    // next write the worker would have to take every such line back, docs/performance.md).
+    template <class Acc, class F>
+    static Acc sumHalves(WorkerPool* pool, std::size_t n, F&& partial) {
+        std::array<Acc, 2> half{};
+        auto lane = [&](int l) {
+            half[static_cast<std::size_t>(l)] = partial(n * static_cast<std::size_t>(l) / 2,
+                                                        n * static_cast<std::size_t>(l + 1) / 2);
+        };
+        if (pool && pool->threads() >= 2 && n >= kMinSplit) {
+            pool->run(2, lane);
+        } else {
+            lane(0);
+            lane(1);
+        }
+        return half[0] + half[1];
     }
 
 private:

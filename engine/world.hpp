@@ -71,6 +71,11 @@ struct FluidPairBlocks {
     std::vector<std::uint32_t> slot_particle;  // slot -> fluid particle or kEmpty; size a multiple of kWidth
     std::vector<std::uint32_t> entry_start;    // slot s: entry_block[entry_start[s] .. entry_start[s + 1])
     std::vector<std::uint32_t> entry_block;    // block index b, slots kWidth b .. kWidth b + kWidth - 1
+    std::vector<std::uint32_t> particle_slot;  // fluid particle -> its slot
+    // The pair pass's second lane starts at this slot: the first slot from which the particles in lower slots
+    // number at least N_f/2, so the lanes split the particles as the per-particle loops split their indices
+    // (the lattice is numbered row by row, as the bands run) and each thread mostly works on its own half.
+    std::size_t half_slot = 0;
 };
 
 // Fluid particle to wall centre pairs; centre c < N_w is wall bead c, c >= N_w is virtual bead c - N_w.
@@ -156,18 +161,12 @@ struct World {
     // Energies updated by the effects that own them.
     double wall_elastic_energy_J = 0;      // wall_spring (and wall_bending) stored energy [J]
 
-    double fluidMass() const {
-        double m = 0;
-        for (double v : fluid.mass) m += v;
-        return m;
-    }
+    // The fluid mass [kg], summed as two halves of the particles (WorkerPool::sumHalves: the same bits on any
+    // thread count, each half summed by the thread that owns it).
+    double fluidMass() const;
     // The water in the cell [kg]: the fluid mass less its dry-matter share (= fluidMass() without dry solids).
     // Moisture X/X0, the van 't Hoff law and the flux act on this mass (MODEL §6.2: X counts water only).
-    double waterMass() const {
-        double m = fluidMass();
-        for (double v : fluid.solid_mass) m -= v;
-        return m;
-    }
+    double waterMass() const;
     std::size_t wallCentres() const { return 2 * wall.size(); }
 };
 

@@ -12,6 +12,7 @@
 
 #include "engine/effects/effects.hpp"
 #include "engine/turgor.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -54,18 +55,20 @@ public:
         flux_kg_s = std::clamp(flux_kg_s, -cap_kg_s, cap_kg_s);
         const double dm = flux_kg_s * world.dt_s;
         const double s = 1.0 + dm / m;
-        if (f.solid_mass.empty()) {
-            for (std::size_t a = 0; a < f.size(); ++a) {
-                f.mass[a] *= s;
-                f.rho[a] *= s;
+        WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
+            if (f.solid_mass.empty()) {
+                for (std::size_t a = a0; a < a1; ++a) {
+                    f.mass[a] *= s;
+                    f.rho[a] *= s;
+                }
+            } else {
+                for (std::size_t a = a0; a < a1; ++a) {
+                    const double m_new = f.solid_mass[a] + s * (f.mass[a] - f.solid_mass[a]);
+                    f.rho[a] *= m_new / f.mass[a];
+                    f.mass[a] = m_new;
+                }
             }
-        } else {
-            for (std::size_t a = 0; a < f.size(); ++a) {
-                const double m_new = f.solid_mass[a] + s * (f.mass[a] - f.solid_mass[a]);
-                f.rho[a] *= m_new / f.mass[a];
-                f.mass[a] = m_new;
-            }
-        }
+        });
         world.integrated_flux_kg += dm;
         world.last_flux_kg_s = flux_kg_s;
         world.osmotic_potential_Pa = pi;

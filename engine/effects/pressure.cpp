@@ -10,6 +10,7 @@
 
 #include "engine/effects/effects.hpp"
 #include "engine/fluid_pair_pass.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -40,10 +41,13 @@ private:
         const double k_over_rho0 = bulk_Pa_ / world.rest_density_kg_m3;
         // Per particle: P_a, and m_a (P_a + p_b)/rho_a^2 so the pair loop needs no division.
         mass_p_over_rho2_.resize(f.size());
-        for (std::size_t a = 0; a < f.size(); ++a) {
-            f.pressure[a] = k_over_rho0 * f.rho_pred[a] - bulk_Pa_;
-            mass_p_over_rho2_[a] = f.mass[a] * (f.pressure[a] + background_Pa_) / (f.rho_pred[a] * f.rho_pred[a]);
-        }
+        WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
+            for (std::size_t a = a0; a < a1; ++a) {
+                f.pressure[a] = k_over_rho0 * f.rho_pred[a] - bulk_Pa_;
+                mass_p_over_rho2_[a] =
+                    f.mass[a] * (f.pressure[a] + background_Pa_) / (f.rho_pred[a] * f.rho_pred[a]);
+            }
+        });
         world.pair_terms.pressure_coeff = mass_p_over_rho2_.data();
     }
     void applyForces(World& world) const {

@@ -2,6 +2,7 @@
 // steady state, not the physical transient. c_d = 1e5 1/s meets the §6.3 steady test at ~100 us instead of
 // ~500 us and moved the prototype's steady values by <= 1 %; tests/test_physics.cpp checks it here.
 #include "engine/effects/effects.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -12,10 +13,12 @@ public:
     void configure(World&) override { rate_ = params_.real("rate_per_s"); }
     void run(Phase, World& world) override {
         auto& f = world.fluid;
-        for (std::size_t a = 0; a < f.size(); ++a) {
-            f.fx[a] -= rate_ * f.mass[a] * f.vx_pred[a];
-            f.fy[a] -= rate_ * f.mass[a] * f.vy_pred[a];
-        }
+        WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
+            for (std::size_t a = a0; a < a1; ++a) {
+                f.fx[a] -= rate_ * f.mass[a] * f.vx_pred[a];
+                f.fy[a] -= rate_ * f.mass[a] * f.vy_pred[a];
+            }
+        });
         auto& w = world.wall;
         if (w.fixed) return;
         for (std::size_t k = 0; k < w.size(); ++k) {

@@ -1,0 +1,23 @@
+#include "engine/world.hpp"
+
+#include "engine/worker_pool.hpp"
+
+namespace cellsim {
+
+namespace {
+
+double sumOf(WorkerPool* pool, const std::vector<double>& v) {
+    return WorkerPool::sumHalves<double>(pool, v.size(), [&](std::size_t a0, std::size_t a1) {
+        double m = 0;
+        for (std::size_t a = a0; a < a1; ++a) m += v[a];
+        return m;
+    });
+}
+
+}  // namespace
+
+double World::fluidMass() const { return sumOf(pool, fluid.mass); }
+
+double World::waterMass() const { return fluidMass() - sumOf(pool, fluid.solid_mass); }
+
+}  // namespace cellsim
