@@ -214,12 +214,8 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
     // thread copies, clears and sums the slots of the particles it owns in the other loops of the step.
     static_assert(kPairLanes == 2, "the lanes are the two halves of the particles");
     const std::array<std::size_t, kPairLanes + 1> cut{0, blocks.half_slot, ns};
-    auto bySlotLanes = [&](auto&& fn) {
-        if (!pool || pool->threads() == 1 || f.size() < WorkerPool::kMinSplit) return fn(std::size_t{0}, ns);
-        auto lane = [&](int l) { fn(cut[static_cast<std::size_t>(l)], cut[static_cast<std::size_t>(l) + 1]); };
-        pool->run(kPairLanes, lane);
-    };
-    bySlotLanes([&](std::size_t s0, std::size_t s1) {
+    WorkerPool::forHalves(pool, f.size(), [&](int l) {
+        const std::size_t s0 = cut[static_cast<std::size_t>(l)], s1 = cut[static_cast<std::size_t>(l) + 1];
         for (std::size_t l = 0; l < kPairLanes * 3; ++l)
             std::fill(lane_acc_.begin() + static_cast<std::ptrdiff_t>(l * ns + s0),
                       lane_acc_.begin() + static_cast<std::ptrdiff_t>(l * ns + s1), 0.0);
@@ -254,11 +250,8 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
                                                     cut[static_cast<std::size_t>(l)],
                                                     cut[static_cast<std::size_t>(l) + 1]);
     };
-    if (pool) {
-        pool->run(kPairLanes, lane);
-    } else {
-        for (int l = 0; l < kPairLanes; ++l) lane(l);
-    }
+    // The pass itself pays on two threads from a few hundred particles (~20 pairs each), unlike the copies.
+    WorkerPool::forHalves(pool, f.size(), lane, 0);
 
     // Reduce in lane order, back to particle order, split over the particles like every per-particle loop.
     WorkerPool::forRanges(pool, f.size(), [&](std::size_t a0, std::size_t a1) {

@@ -34,8 +34,7 @@ void NeighbourSearch::serialize(StateArchive& ar, World& world) {
     for (auto* v : {&fluid_x0_, &fluid_y0_, &wall_x0_, &wall_y0_}) ar.io(*v);
     if (ar.saving()) return;
     // The blocks are rebuilt from what was read: refuse what the build could never have saved.
-    const bool fluid_list = world.request.fluid_pairs || world.request.fluid_pair_list;
-    if (!valid_ || !fluid_list || fluid_x0_.size() != world.fluid.size()) return;
+    if (!valid_ || !world.request.fluid_blocks || fluid_x0_.size() != world.fluid.size()) return;
     if (!(std::isfinite(built_h_m_) && built_h_m_ > 0) || fluid_y0_.size() != fluid_x0_.size())
         ar.fail("neighbour list reference: bad smoothing length or position arrays");
     constexpr double kFar_m = 1e6;  // any real position is within metres; this keeps the band arithmetic finite
@@ -49,8 +48,10 @@ void NeighbourSearch::serialize(StateArchive& ar, World& world) {
 void NeighbourSearch::buildFluidBlocks(World& world) {
     // Band height 1.25 h (about 1.5 lattice spacings at h = 1.2 Delta): the best of 1.25-3.3 h measured in a
     // 7845-particle lattice, 2.06 evaluated lanes per pair within 2h (2.09 at 1.67 h, 2.26 at 3.3 h).
+    // The reach is the Verlet list's, 2h + skin, so no pair within 2h is missing before the next rebuild.
     constexpr double kBandHeightPerH = 1.25;
-    block_builder_.build(fluid_x0_, fluid_y0_, world.fluid_pairs, kBandHeightPerH * built_h_m_, world.fluid_blocks);
+    block_builder_.build(fluid_x0_, fluid_y0_, 2.0 * built_h_m_ + skin_m_, kBandHeightPerH * built_h_m_, world.pool,
+                         world.fluid_blocks);
 }
 
 void NeighbourSearch::update(World& world) {
@@ -155,10 +156,8 @@ void NeighbourSearch::rebuild(World& world) {
         std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
         for (std::size_t a = 0; a < f.size(); ++a) cell_particles_[fill[particle_cell_[a]]++] = static_cast<std::uint32_t>(a);
     }
-    if (fluid_list) {
-        buildFluidPairs(world, fluid_cut + skin_m_);
-        buildFluidBlocks(world);
-    }
+    if (fluid_list) buildFluidPairs(world, fluid_cut + skin_m_);
+    if (world.request.fluid_blocks) buildFluidBlocks(world);
     if (world.request.contact_pairs)
         buildContactPairs(world, contact_cut + skin_m_, world.request.contact_cutoff_m + skin_m_);
     if (world.request.wall_pairs) buildWallPairs(world, world.request.wall_cutoff_m + skin_m_);
@@ -214,11 +213,16 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
         part_i_.resize(static_cast<std::size_t>(parts));
         part_j_.resize(static_cast<std::size_t>(parts));
         auto lane = [&](int l) {
-            auto& li = part_i_[static_cast<std::size_t>(l)];
-            auto& lj = part_j_[static_cast<std::size_t>(l)];
+            // Append to vectors held by this thread: the parts' vectors share cache lines, and every append
+            // writes an end pointer (the lanes slowed each other down by half).
+            std::vector<std::uint32_t> li, lj;
+            li.swap(part_i_[static_cast<std::size_t>(l)]);
+            lj.swap(part_j_[static_cast<std::size_t>(l)]);
             li.clear();
             lj.clear();
             appendFluidPairs(world, ny_ * l / parts, ny_ * (l + 1) / parts, cutoff_m, li, lj);
+            li.swap(part_i_[static_cast<std::size_t>(l)]);
+            lj.swap(part_j_[static_cast<std::size_t>(l)]);
         };
         world.pool->run(parts, lane);
         for (int l = 0; l < parts; ++l) {

@@ -31,7 +31,7 @@ public:
     void forceRebuild() { valid_ = false; }
     std::uint64_t rebuilds() const { return rebuilds_; }
     // The lists' reference positions (the lists live in the world); loading also rebuilds world.fluid_blocks
-    // from them and the loaded Verlet list, as the build did.
+    // from the reference positions, as the build did.
     void serialize(StateArchive& ar, World& world);
     double skin() const { return skin_m_; }
 

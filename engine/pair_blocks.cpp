@@ -3,17 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/worker_pool.hpp"
+
 namespace cellsim {
 
-void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<double>& y_m,
-                             const FluidPairs& list, double band_height_m, FluidPairBlocks& out) {
-    constexpr std::size_t W = FluidPairBlocks::kWidth;
+namespace {
+constexpr std::size_t W = FluidPairBlocks::kWidth;
+constexpr double kFarAway_m = 1e20;  // padding slots: beyond any cutoff of any real slot
+}  // namespace
+
+void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<double>& y_m, double cutoff_m,
+                             double band_height_m, WorkerPool* pool, FluidPairBlocks& out) {
     const std::size_t n = x_m.size();
-    out.slot_particle.clear();
-    out.entry_block.clear();
-    out.particle_slot.clear();
     out.half_slot = 0;
     if (n == 0) {
+        out.slot_particle.clear();
+        out.particle_slot.clear();
+        out.entry_block.clear();
         out.entry_start.assign(1, 0);
         return;
     }
@@ -25,64 +31,126 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
     // gigabytes of band counters), as the cell grid bounds its cells.
     const double max_bands = 4.0 * static_cast<double>(n) + 1024.0;
     if ((*yhi - ymin) / band_height_m > max_bands) band_height_m = (*yhi - ymin) / max_bands;
+    band_height_m = std::max(band_height_m, cutoff_m / static_cast<double>(kMaxReach));  // a reach the search holds
     band_.resize(n);
     std::int64_t bands = 0;
     for (std::size_t a = 0; a < n; ++a) {
         band_[a] = static_cast<std::int64_t>(std::floor((y_m[a] - ymin) / band_height_m));
         bands = std::max(bands, band_[a] + 1);
     }
-    // Counting sort by band (stable, so by index within a band), then each band by x (ties by index).
-    count_.assign(static_cast<std::size_t>(bands) + 1, 0);
+    const std::size_t nb = static_cast<std::size_t>(bands);
+    // Counting sort by band (stable, so by index within a band): band b is order_[count_[b] .. count_[b + 1]).
+    count_.assign(nb + 1, 0);
     for (std::size_t a = 0; a < n; ++a) ++count_[static_cast<std::size_t>(band_[a]) + 1];
-    for (std::size_t b = 0; b < static_cast<std::size_t>(bands); ++b) count_[b + 1] += count_[b];
+    for (std::size_t b = 0; b < nb; ++b) count_[b + 1] += count_[b];
     order_.resize(n);
     scratch_.assign(count_.begin(), count_.end() - 1);
     for (std::size_t a = 0; a < n; ++a) order_[scratch_[static_cast<std::size_t>(band_[a])]++] = static_cast<std::uint32_t>(a);
-    for (std::size_t b = 0; b < static_cast<std::size_t>(bands); ++b)
-        std::sort(order_.begin() + count_[b], order_.begin() + count_[b + 1], [&](std::uint32_t p, std::uint32_t q) {
-            return x_m[p] != x_m[q] ? x_m[p] < x_m[q] : p < q;
-        });
-    auto& particle_slot = out.particle_slot;
-    particle_slot.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        const std::uint32_t a = order_[k];
-        if (k > 0 && band_[a] != band_[order_[k - 1]])
-            while (out.slot_particle.size() % W) out.slot_particle.push_back(FluidPairBlocks::kEmpty);
-        if (k == n / 2) out.half_slot = out.slot_particle.size();
-        particle_slot[a] = static_cast<std::uint32_t>(out.slot_particle.size());
-        out.slot_particle.push_back(a);
-    }
-    while (out.slot_particle.size() % W) out.slot_particle.push_back(FluidPairBlocks::kEmpty);
-    const std::size_t ns = out.slot_particle.size();
+    // Each band padded to whole blocks.
+    band_first_slot_.resize(nb + 1);
+    band_first_slot_[0] = 0;
+    for (std::size_t b = 0; b < nb; ++b)
+        band_first_slot_[b + 1] = band_first_slot_[b] + (count_[b + 1] - count_[b] + W - 1) / W * W;
+    const std::size_t ns = band_first_slot_[nb];
+    // The second half begins at the slot of the (n/2)-th particle in slot order.
+    const std::size_t half_band =
+        static_cast<std::size_t>(std::upper_bound(count_.begin(), count_.end(), n / 2) - count_.begin()) - 1;
+    out.half_slot = band_first_slot_[half_band] + (n / 2 - count_[half_band]);
+    reach_bands_ = std::min(kMaxReach, static_cast<std::size_t>(std::ceil(cutoff_m / band_height_m)));
 
-    // Each pair goes to its lower slot as the block of its higher slot: bucket by slot (counting sort), then
-    // keep each slot's blocks once, in the order of the list (a stamp per block marks the slot that took it).
-    count_.assign(ns + 1, 0);
-    const std::size_t np = list.list_i.size();
-    pair_low_.resize(np);
-    pair_block_.resize(np);
-    for (std::size_t q = 0; q < np; ++q) {
-        const std::uint32_t sa = particle_slot[list.list_i[q]], sb = particle_slot[list.list_j[q]];
-        pair_low_[q] = std::min(sa, sb);
-        pair_block_[q] = std::max(sa, sb) / static_cast<std::uint32_t>(W);
-        ++count_[pair_low_[q] + 1];
-    }
-    for (std::size_t s = 0; s < ns; ++s) count_[s + 1] += count_[s];
-    scratch_.resize(np);
-    out.entry_start.assign(count_.begin(), count_.end());  // fill cursor per slot, rewritten below
-    for (std::size_t q = 0; q < np; ++q) scratch_[out.entry_start[pair_low_[q]]++] = pair_block_[q];
-    stamp_.assign(ns / W, FluidPairBlocks::kEmpty);
-    out.entry_block.reserve(np);
-    out.entry_start[0] = 0;
-    for (std::size_t s = 0; s < ns; ++s) {
-        for (std::uint32_t e = count_[s]; e < count_[s + 1]; ++e) {
-            const std::uint32_t b = scratch_[e];
-            if (stamp_[b] == s) continue;
-            stamp_[b] = static_cast<std::uint32_t>(s);
-            out.entry_block.push_back(b);
+    out.slot_particle.resize(ns);
+    out.particle_slot.resize(n);
+    out.entry_start.resize(ns + 1);
+    slot_band_.resize(ns);
+    slot_x_.resize(ns);
+    slot_y_.resize(ns);
+    // Lay out the bands (sort each by x, ties by index) in two halves of the bands, then find each half's
+    // blocks, then join the halves' entries: each half on the thread that owns those particles elsewhere.
+    auto layOut = [&](int lane) {
+        const std::size_t b0 = lane == 0 ? 0 : half_band + 1, b1 = lane == 0 ? half_band + 1 : nb;
+        for (std::size_t b = b0; b < b1; ++b) {
+            const auto first = order_.begin() + count_[b], last = order_.begin() + count_[b + 1];
+            std::sort(first, last, [&](std::uint32_t p, std::uint32_t q) {
+                return x_m[p] != x_m[q] ? x_m[p] < x_m[q] : p < q;
+            });
+            std::size_t s = band_first_slot_[b];
+            for (auto it = first; it != last; ++it, ++s) {
+                out.slot_particle[s] = *it;
+                out.particle_slot[*it] = static_cast<std::uint32_t>(s);
+                slot_x_[s] = x_m[*it];
+                slot_y_[s] = y_m[*it];
+                slot_band_[s] = static_cast<std::uint32_t>(b);
+            }
+            for (; s < band_first_slot_[b + 1]; ++s) {
+                out.slot_particle[s] = FluidPairBlocks::kEmpty;
+                slot_x_[s] = slot_y_[s] = kFarAway_m;
+                slot_band_[s] = static_cast<std::uint32_t>(b);
+            }
         }
-        out.entry_start[s + 1] = static_cast<std::uint32_t>(out.entry_block.size());
+    };
+    WorkerPool::forHalves(pool, n, layOut);
+    const std::size_t cut[3] = {0, out.half_slot, ns};
+    auto search = [&](int lane) {
+        lane_entries_[lane].clear();
+        searchSlots(cut[lane], cut[lane + 1], cutoff_m, out, lane_entries_[lane]);
+    };
+    WorkerPool::forHalves(pool, n, search);
+    const std::size_t first_half = lane_entries_[0].size();
+    out.entry_block.resize(first_half + lane_entries_[1].size());
+    out.entry_start[ns] = static_cast<std::uint32_t>(out.entry_block.size());
+    auto join = [&](int lane) {
+        const std::size_t offset = lane == 0 ? 0 : first_half;
+        std::copy(lane_entries_[lane].begin(), lane_entries_[lane].end(),
+                  out.entry_block.begin() + static_cast<std::ptrdiff_t>(offset));
+        for (std::size_t s = cut[lane]; s < cut[lane + 1]; ++s) out.entry_start[s] += static_cast<std::uint32_t>(offset);
+    };
+    WorkerPool::forHalves(pool, n, join);
+}
+
+void PairBlockBuilder::searchSlots(std::size_t s0, std::size_t s1, double cutoff_m, FluidPairBlocks& out,
+                                   std::vector<std::uint32_t>& lane_entries) const {
+    // Work on a vector held by this thread: the two lanes' vectors share a cache line, and every append
+    // writes its end pointer.
+    std::vector<std::uint32_t> entries;
+    entries.swap(lane_entries);
+    entries.clear();
+    const double c2 = cutoff_m * cutoff_m;
+    const std::size_t nb = band_first_slot_.size() - 1;
+    // Per band above (k = 1 .. reach), the window [lo, hi) of slots with |x_t - x| <= cutoff: as s runs along
+    // its band x grows, so both ends only move forward (no search, no unpredictable branches).
+    std::size_t lo[kMaxReach + 1] = {}, hi[kMaxReach + 1] = {};
+    const std::size_t reach = reach_bands_;
+    std::size_t band = nb;  // the band of the previous slot (none yet)
+    for (std::size_t s = s0; s < s1; ++s) {
+        out.entry_start[s] = static_cast<std::uint32_t>(entries.size());
+        if (out.slot_particle[s] == FluidPairBlocks::kEmpty) continue;
+        const std::size_t b = slot_band_[s];
+        if (b != band) {
+            band = b;
+            for (std::size_t k = 0; k <= reach && b + k < nb; ++k) lo[k] = hi[k] = band_first_slot_[b + k];
+        }
+        const double x = slot_x_[s], y = slot_y_[s];
+        for (std::size_t k = 0; k <= reach && b + k < nb; ++k) {
+            const std::size_t end = band_first_slot_[b + k] + (count_[b + k + 1] - count_[b + k]);  // real slots
+            if (k == 0) {
+                lo[0] = s + 1;  // own band: only the slots above s
+            } else {
+                while (lo[k] < end && slot_x_[lo[k]] < x - cutoff_m) ++lo[k];
+            }
+            if (hi[k] < lo[k]) hi[k] = lo[k];
+            while (hi[k] < end && slot_x_[hi[k]] <= x + cutoff_m) ++hi[k];
+            for (std::size_t t = lo[k]; t < hi[k];) {
+                const std::size_t block = t / W, stop = std::min((block + 1) * W, hi[k]);
+                bool partner = false;
+                for (; t < stop; ++t) {
+                    const double dx = slot_x_[t] - x, dy = slot_y_[t] - y;
+                    partner |= dx * dx + dy * dy < c2;
+                }
+                if (partner) entries.push_back(static_cast<std::uint32_t>(block));
+            }
+        }
     }
+    entries.swap(lane_entries);
 }
 
 }  // namespace cellsim

@@ -50,10 +50,22 @@ public:
         pool->run(parts, lane);
     }
 
+    // fn(0) and fn(1), for work cut into the two halves of the particles: on the two threads that own those
+    // halves in forRanges (with two or more threads and n >= min_split), else one after the other here.
+    template <class F>
+    static void forHalves(WorkerPool* pool, std::size_t n, F&& fn, std::size_t min_split = kMinSplit) {
+        if (pool && pool->threads() >= 2 && n >= min_split) {
+            pool->run(2, fn);
+        } else {
+            fn(0);
+            fn(1);
+        }
+    }
+
     // partial(0, n/2) + partial(n/2, n): a sum over [0, n) always taken as these two halves, so its bits do
-    // not depend on the thread count; with two or more threads (and n >= kMinSplit) each half is summed by the
-    // thread that owns it in forRanges, so the caller does not pull the worker's half into its cache (on the
-    // next write the worker would have to take every such line back, docs/performance.md).
+    // not depend on the thread count; each half is summed by the thread that owns it (forHalves), so the
+    // caller does not pull the worker's half into its cache (on its next write the worker would have to take
+    // every such line back, docs/performance.md).
     template <class Acc, class F>
     static Acc sumHalves(WorkerPool* pool, std::size_t n, F&& partial) {
         std::array<Acc, 2> half{};
@@ -61,12 +73,7 @@ public:
             half[static_cast<std::size_t>(l)] = partial(n * static_cast<std::size_t>(l) / 2,
                                                         n * static_cast<std::size_t>(l + 1) / 2);
         };
-        if (pool && pool->threads() >= 2 && n >= kMinSplit) {
-            pool->run(2, lane);
-        } else {
-            lane(0);
-            lane(1);
-        }
+        forHalves(pool, n, lane);
         return half[0] + half[1];
     }
 

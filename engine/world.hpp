@@ -62,9 +62,9 @@ struct FluidPairs {
     std::vector<double> w, grad;       // W [m^-2] (only when requested) and (dW/dr)/r [m^-4]
 };
 
-// The Verlet list regrouped for the fused pair pass (engine/pair_blocks.hpp): the fluid particles laid out in
+// The fluid laid out for the fused pair pass (engine/pair_blocks.hpp): the fluid particles placed in
 // slots, every four consecutive slots a block of near particles (padding slots hold none), and for each slot
-// the blocks that hold a partner in a higher slot. Rebuilt with the Verlet list.
+// the blocks that hold a partner in a higher slot. Rebuilt when the Verlet list would be.
 struct FluidPairBlocks {
     static constexpr std::uint32_t kEmpty = 0xffffffffu;  // padding slot
     static constexpr std::size_t kWidth = 4;              // slots per block
@@ -96,7 +96,8 @@ struct WallPairs {
 // What the effects of a scene need from the neighbour search (filled when effects are configured).
 struct NeighbourRequest {
     bool fluid_pairs = false;      // the active pairs with their stored geometry and kernel, refreshed every step
-    bool fluid_pair_list = false;  // only the Verlet list (the fused pair pass computes the geometry itself)
+    bool fluid_pair_list = false;  // only the Verlet list (list_i, list_j), no stored geometry
+    bool fluid_blocks = false;     // the pair blocks of the fused pair pass (found without the list)
     bool contact_pairs = false;
     bool wall_pairs = false;
     bool kernel_values = false;    // W itself (not only its gradient) for every fluid pair

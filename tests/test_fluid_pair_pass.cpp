@@ -54,7 +54,7 @@ World jitteredDisc(KernelType kernel, int radius_spacings, std::vector<double>& 
         f.mass[a] = 1000.0 * kSpacing_m * kSpacing_m * w.height_m * (1.0 + 0.05 * rng.next());
         pressure_coeff[a] = f.mass[a] * 2e5 * (1.0 + 0.5 * rng.next()) / (1000.0 * 1000.0);
     }
-    w.request.fluid_pair_list = true;
+    w.request.fluid_blocks = true;
     w.pair_terms.continuity = w.pair_terms.pressure = w.pair_terms.viscosity = true;
     w.pair_terms.pressure_coeff = pressure_coeff.data();
     w.pair_terms.viscosity_Pa_s = 1e-3;

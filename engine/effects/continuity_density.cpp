@@ -12,7 +12,7 @@ class ContinuityDensity final : public Effect {
 public:
     using Effect::Effect;
     void configure(World& world) override {
-        world.request.fluid_pair_list = true;
+        world.request.fluid_blocks = true;
         world.pair_terms.continuity = true;
     }
     void run(Phase, World& world) override {

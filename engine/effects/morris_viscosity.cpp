@@ -12,7 +12,7 @@ public:
     using Effect::Effect;
     void configure(World& world) override {
         eta_Pa_s_ = params_.real("viscosity_Pa_s");
-        world.request.fluid_pair_list = true;
+        world.request.fluid_blocks = true;
         world.pair_terms.viscosity = true;
         world.pair_terms.viscosity_Pa_s = eta_Pa_s_;
     }

@@ -22,7 +22,7 @@ public:
         bulk_Pa_ = params_.real("bulk_modulus_Pa");
         background_Pa_ = params_.real("background_pressure_Pa");
         world.bulk_modulus_Pa = bulk_Pa_;
-        world.request.fluid_pair_list = true;
+        world.request.fluid_blocks = true;
         world.pair_terms.pressure = true;
     }
     void run(Phase phase, World& world) override {

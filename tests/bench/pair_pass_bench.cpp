@@ -52,7 +52,7 @@ struct Disc {
             f.mass[a] = 1000.0 * kSpacing_m * kSpacing_m * w.height_m;
             pressure_coeff[a] = f.mass[a] * 2e5 / 1e6;
         }
-        w.request.fluid_pair_list = true;
+        w.request.fluid_blocks = true;
         w.request.fluid_pairs = true;  // the stored active pairs too, for the scalar path
         w.pair_terms.continuity = w.pair_terms.pressure = w.pair_terms.viscosity = true;
         w.pair_terms.pressure_coeff = pressure_coeff.data();
