@@ -355,19 +355,26 @@ void NeighbourSearch::refreshFluidPairs(World& world) const {
 
 void NeighbourSearch::refreshNearWall(World& world) const {
     auto& f = world.fluid;
-    f.near_wall.assign(f.size(), 0);
+    f.near_wall.resize(f.size());
     const double lim = 2.0 * world.smoothing_length_m;
     const double lim2 = lim * lim;
     const std::size_t nw = world.wall.size();
     const auto& p = world.contact_pairs;
-    for (std::size_t q = 0; q < p.fluid.size(); ++q) {
-        const std::uint32_t a = p.fluid[q], c = p.centre[q];
-        if (f.near_wall[a]) continue;  // already flagged by a nearer centre: most pairs near the wall
-        const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
-        const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
-        const double dx = f.x[a] - cx, dy = f.y[a] - cy;
-        if (dx * dx + dy * dy < lim2) f.near_wall[a] = 1;
-    }
+    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves).
+    auto lane = [&](int half) {
+        const std::uint32_t first = static_cast<std::uint32_t>(half == 0 ? 0 : f.size() / 2);
+        const std::uint32_t last = static_cast<std::uint32_t>(half == 0 ? f.size() / 2 : f.size());
+        std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
+        for (std::size_t q = 0; q < p.fluid.size(); ++q) {
+            const std::uint32_t a = p.fluid[q], c = p.centre[q];
+            if (a < first || a >= last || f.near_wall[a]) continue;  // not ours, or flagged by a nearer centre
+            const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
+            const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
+            const double dx = f.x[a] - cx, dy = f.y[a] - cy;
+            if (dx * dx + dy * dy < lim2) f.near_wall[a] = 1;
+        }
+    };
+    WorkerPool::forHalves(world.pool, f.size(), lane);
 }
 
 }  // namespace cellsim

@@ -8,6 +8,7 @@
 
 #include "engine/effects/effects.hpp"
 #include "engine/effects/lennard_jones.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -29,34 +30,30 @@ public:
         world.request.contact_cutoff_m = std::max(world.request.contact_cutoff_m, rc_m_);
     }
     void run(Phase, World& world) override {
-        auto& f = world.fluid;
         auto& w = world.wall;
         auto& v = world.virt;
-        const auto& p = world.contact_pairs;
         const std::size_t nw = w.size();
-        const double rc2 = rc_m_ * rc_m_;
-        // Only the pairs that were within r_c + skin at the rebuild can be within r_c now.
-        const std::size_t n = p.forcePairs();
-        for (std::size_t q = 0; q < n; ++q) {
-            const std::uint32_t a = p.fluid[q], c = p.centre[q];
-            const bool is_bead = c < nw;
-            const double cx = is_bead ? w.x[c] : v.x[c - nw];
-            const double cy = is_bead ? w.y[c] : v.y[c - nw];
-            const double dx = f.x[a] - cx, dy = f.y[a] - cy;
-            const double r2 = dx * dx + dy * dy;
-            if (r2 >= rc2 || r2 == 0.0) continue;
-            const double r = std::sqrt(r2), inv_r = 1.0 / r;
-            const double mag = f0_N_ * law_.forceOverF0(r, inv_r);
-            const double fx = mag * dx * inv_r, fy = mag * dy * inv_r;
-            f.fx[a] += fx;
-            f.fy[a] += fy;
-            if (is_bead) {
-                w.fx[c] -= fx;
-                w.fy[c] -= fy;
+        // The pairs of each half of the fluid on the thread that owns that half (WorkerPool::forHalves), so the
+        // near-wall particles' forces stay in their thread's cache. The first half's reactions go straight onto
+        // the beads, the second's into its own sums added after it: the same bits on any thread count.
+        reaction_x_.resize(2 * nw);
+        reaction_y_.resize(2 * nw);
+        auto lane = [&](int l) {
+            if (l == 0) {
+                pairForces(world, 0, w.fx.data(), w.fy.data(), v.fx.data(), v.fy.data());
             } else {
-                v.fx[c - nw] -= fx;
-                v.fy[c - nw] -= fy;
+                std::fill(reaction_x_.begin(), reaction_x_.end(), 0.0);
+                std::fill(reaction_y_.begin(), reaction_y_.end(), 0.0);
+                pairForces(world, 1, reaction_x_.data(), reaction_y_.data(), reaction_x_.data() + nw,
+                           reaction_y_.data() + nw);
             }
+        };
+        WorkerPool::forHalves(world.pool, world.fluid.size(), lane);
+        for (std::size_t c = 0; c < nw; ++c) {
+            w.fx[c] += reaction_x_[c];
+            w.fy[c] += reaction_y_[c];
+            v.fx[c] += reaction_x_[nw + c];
+            v.fy[c] += reaction_y_[nw + c];
         }
     }
     StepLimit stepLimit(const World& world) const override {
@@ -72,6 +69,44 @@ public:
     }
 
 private:
+    // The contact of the fluid particles in half `half` of the indices; reactions subtracted from the given
+    // bead (bx, by) and virtual bead (vx, vy) force arrays [N].
+    void pairForces(World& world, int half, double* bx, double* by, double* vx, double* vy) const {
+        auto& f = world.fluid;
+        const auto& w = world.wall;
+        const auto& v = world.virt;
+        const auto& p = world.contact_pairs;
+        const std::size_t nw = w.size();
+        const std::uint32_t first = static_cast<std::uint32_t>(half == 0 ? 0 : f.size() / 2);
+        const std::uint32_t last = static_cast<std::uint32_t>(half == 0 ? f.size() / 2 : f.size());
+        const double rc2 = rc_m_ * rc_m_;
+        // Only the pairs that were within r_c + skin at the rebuild can be within r_c now.
+        const std::size_t n = p.forcePairs();
+        for (std::size_t q = 0; q < n; ++q) {
+            const std::uint32_t a = p.fluid[q], c = p.centre[q];
+            if (a < first || a >= last) continue;
+            const bool is_bead = c < nw;
+            const double cx = is_bead ? w.x[c] : v.x[c - nw];
+            const double cy = is_bead ? w.y[c] : v.y[c - nw];
+            const double dx = f.x[a] - cx, dy = f.y[a] - cy;
+            const double r2 = dx * dx + dy * dy;
+            if (r2 >= rc2 || r2 == 0.0) continue;
+            const double r = std::sqrt(r2), inv_r = 1.0 / r;
+            const double mag = f0_N_ * law_.forceOverF0(r, inv_r);
+            const double fx = mag * dx * inv_r, fy = mag * dy * inv_r;
+            f.fx[a] += fx;
+            f.fy[a] += fy;
+            if (is_bead) {
+                bx[c] -= fx;
+                by[c] -= fy;
+            } else {
+                vx[c - nw] -= fx;
+                vy[c - nw] -= fy;
+            }
+        }
+    }
+
+    std::vector<double> reaction_x_, reaction_y_;  // the second half's reactions on beads, then virtual beads [N]
     double f0_N_ = 0, r0_m_ = 0, rc_m_ = 0, shift_ = 0;
     int p1_ = 12, p2_ = 4;
     BoundedLennardJones law_{1, 12, 4, 0, 0};
