@@ -68,14 +68,15 @@ bool NeighbourSearch::movedTooFar(const World& world) const {
     const auto& f = world.fluid;
     if (f.size() != fluid_x0_.size() || world.wall.size() != wall_x0_.size()) return true;
     // Split like the per-particle loops (each thread reads the positions it wrote); any order finds the same.
-    const int fluid_moved = WorkerPool::sumHalves<int>(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
-        for (std::size_t a = a0; a < a1; ++a) {
+    bool moved[2] = {false, false};
+    WorkerPool::forHalves(world.pool, f.size(), [&](int l) {
+        const std::size_t a1 = l == 0 ? f.size() / 2 : f.size();
+        for (std::size_t a = l == 0 ? 0 : f.size() / 2; a < a1 && !moved[l]; ++a) {
             const double dx = f.x[a] - fluid_x0_[a], dy = f.y[a] - fluid_y0_[a];
-            if (dx * dx + dy * dy > limit2) return 1;
+            moved[l] = dx * dx + dy * dy > limit2;
         }
-        return 0;
     });
-    if (fluid_moved) return true;
+    if (moved[0] || moved[1]) return true;
     const auto& w = world.wall;
     for (std::size_t k = 0; k < w.size(); ++k) {
         const double dx = w.x[k] - wall_x0_[k], dy = w.y[k] - wall_y0_[k];

@@ -16,18 +16,10 @@ struct VolumeSums {
 double interiorTurgor(const World& world) {
     const auto& f = world.fluid;
     const bool have_flags = f.near_wall.size() == f.size();
-    const VolumeSums s = WorkerPool::sumHalves<VolumeSums>(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
-        VolumeSums h;
-        for (std::size_t a = a0; a < a1; ++a) {
-            const double vol = f.mass[a] / f.rho_pred[a];
-            h.pv_all += vol * f.pressure[a];
-            h.v_all += vol;
-            if (have_flags && !f.near_wall[a]) {
-                h.pv += vol * f.pressure[a];
-                h.v += vol;
-            }
-        }
-        return h;
+    const VolumeSums s = WorkerPool::sumHalves<VolumeSums>(world.pool, f.size(), [&](std::size_t a) {
+        const double vol = f.mass[a] / f.rho_pred[a];
+        const double interior = have_flags && !f.near_wall[a] ? 1.0 : 0.0;
+        return VolumeSums{interior * vol * f.pressure[a], interior * vol, vol * f.pressure[a], vol};
     });
     if (s.v > 0) return s.pv / s.v;
     return s.v_all > 0 ? s.pv_all / s.v_all : 0.0;

@@ -62,16 +62,26 @@ public:
         }
     }
 
-    // partial(0, n/2) + partial(n/2, n): a sum over [0, n) always taken as these two halves, so its bits do
-    // not depend on the thread count; each half is summed by the thread that owns it (forHalves), so the
-    // caller does not pull the worker's half into its cache (on its next write the worker would have to take
-    // every such line back, docs/performance.md).
-    template <class Acc, class F>
-    static Acc sumHalves(WorkerPool* pool, std::size_t n, F&& partial) {
+    // The sum of term(a) over [0, n), always taken the same way so its bits do not depend on the thread
+    // count: the two halves [0, n/2) and [n/2, n) (each on the thread that owns it, forHalves, so the caller
+    // does not pull the worker's half into its cache: on its next write the worker would have to take every
+    // such line back, docs/performance.md), each half as four interleaved partial sums (a sum in one chain
+    // waits an addition's latency per term: 8 us for 8000 masses).
+    template <class Acc, class Term>
+    static Acc sumHalves(WorkerPool* pool, std::size_t n, Term&& term) {
         std::array<Acc, 2> half{};
         auto lane = [&](int l) {
-            half[static_cast<std::size_t>(l)] = partial(n * static_cast<std::size_t>(l) / 2,
-                                                        n * static_cast<std::size_t>(l + 1) / 2);
+            const std::size_t a0 = n * static_cast<std::size_t>(l) / 2, a1 = n * static_cast<std::size_t>(l + 1) / 2;
+            Acc s0{}, s1{}, s2{}, s3{};
+            std::size_t a = a0;
+            for (; a + 4 <= a1; a += 4) {
+                s0 = s0 + term(a);
+                s1 = s1 + term(a + 1);
+                s2 = s2 + term(a + 2);
+                s3 = s3 + term(a + 3);
+            }
+            for (; a < a1; ++a) s0 = s0 + term(a);
+            half[static_cast<std::size_t>(l)] = (s0 + s1) + (s2 + s3);
         };
         forHalves(pool, n, lane);
         return half[0] + half[1];

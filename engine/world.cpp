@@ -7,11 +7,7 @@ namespace cellsim {
 namespace {
 
 double sumOf(WorkerPool* pool, const std::vector<double>& v) {
-    return WorkerPool::sumHalves<double>(pool, v.size(), [&](std::size_t a0, std::size_t a1) {
-        double m = 0;
-        for (std::size_t a = a0; a < a1; ++a) m += v[a];
-        return m;
-    });
+    return WorkerPool::sumHalves<double>(pool, v.size(), [&](std::size_t a) { return v[a]; });
 }
 
 }  // namespace
