@@ -119,7 +119,7 @@ void NeighbourSearch::rebuild(World& world) {
 
     const double fluid_cut = 2.0 * world.smoothing_length_m;
     const double contact_cut = std::max(world.request.contact_cutoff_m, fluid_cut);
-    const bool fluid_list = world.request.fluid_pairs || world.request.fluid_pair_list;
+    const bool fluid_list = world.request.fluid_pairs;
     if (fluid_list || world.request.contact_pairs) {
         // One grid of fluid particles serves both searches; cell size = the larger cutoff plus skin.
         double cell = std::max(fluid_list ? fluid_cut : 0.0,
@@ -361,10 +361,13 @@ void NeighbourSearch::refreshNearWall(World& world) const {
     const double lim2 = lim * lim;
     const std::size_t nw = world.wall.size();
     const auto& p = world.contact_pairs;
-    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves).
+    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves); on one thread one pass
+    // (a flag does not depend on the order the pairs are visited in).
+    const bool split = world.pool && world.pool->threads() > 1 && f.size() >= WorkerPool::kMinSplit;
     auto lane = [&](int half) {
-        const std::uint32_t first = static_cast<std::uint32_t>(half == 0 ? 0 : f.size() / 2);
-        const std::uint32_t last = static_cast<std::uint32_t>(half == 0 ? f.size() / 2 : f.size());
+        const std::uint32_t first = static_cast<std::uint32_t>(!split || half == 0 ? 0 : f.size() / 2);
+        const std::uint32_t last = static_cast<std::uint32_t>(split && half == 0 ? f.size() / 2 : f.size());
+        if (!split && half == 1) return;
         std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
         for (std::size_t q = 0; q < p.fluid.size(); ++q) {
             const std::uint32_t a = p.fluid[q], c = p.centre[q];

@@ -96,7 +96,6 @@ struct WallPairs {
 // What the effects of a scene need from the neighbour search (filled when effects are configured).
 struct NeighbourRequest {
     bool fluid_pairs = false;      // the active pairs with their stored geometry and kernel, refreshed every step
-    bool fluid_pair_list = false;  // only the Verlet list (list_i, list_j), no stored geometry
     bool fluid_blocks = false;     // the pair blocks of the fused pair pass (found without the list)
     bool contact_pairs = false;
     bool wall_pairs = false;

@@ -6,7 +6,8 @@
 // summation densities at the new and the old h at the current positions (the h-consistent update of §4.4.2,
 // which removed the +1..+3 % packing drift the prototype found):
 //   rho_a <- rho_a * sum_b m_b W_ab(h_new) / sum_b m_b W_ab(h_old)      (sums include b = a)
-// The Verlet list holds pairs to 2h_old + skin, which covers 2h_new for the small steps of h between updates.
+// The pair blocks hold every pair to 2h_old + skin (the Verlet list's reach), which covers 2h_new for the small
+// steps of h between updates.
 #include <cmath>
 #include <vector>
 
@@ -22,7 +23,7 @@ public:
         interval_ = static_cast<std::uint64_t>(params_.integer("interval_steps"));
         enabled_ = params_.boolean("enabled");
         if (!enabled_) captured_ = false;  // re-enabling takes a new reference
-        world.request.fluid_pair_list = true;  // the Verlet list only: the sums below compute their distances
+        world.request.fluid_blocks = true;  // the pairs only: the sums below compute their distances
     }
     void run(Phase, World& world) override {
         if (!enabled_ || world.fluid.size() == 0 || world.step % interval_ != 0) return;
@@ -59,16 +60,24 @@ private:
             sum_old_[a] = f.mass[a] * w0_old;
             sum_new_[a] = f.mass[a] * w0_new;
         }
-        const auto& p = world.fluid_pairs;
-        for (std::size_t q = 0; q < p.list_i.size(); ++q) {
-            const std::uint32_t a = p.list_i[q], b = p.list_j[q];
-            const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
-            const double r = std::sqrt(dx * dx + dy * dy);  // not std::hypot: slower, and micrometres cannot overflow
-            const double wo = k_old(r).w, wn = k_new(r).w;
-            sum_old_[a] += f.mass[b] * wo;
-            sum_old_[b] += f.mass[a] * wo;
-            sum_new_[a] += f.mass[b] * wn;
-            sum_new_[b] += f.mass[a] * wn;
+        // Every pair once: slot s against the slots above it in its blocks (engine/pair_blocks.hpp).
+        const auto& blocks = world.fluid_blocks;
+        constexpr std::size_t kW = FluidPairBlocks::kWidth;
+        for (std::size_t s = 0; s < blocks.slot_particle.size(); ++s) {
+            const std::uint32_t a = blocks.slot_particle[s];
+            if (a == FluidPairBlocks::kEmpty) continue;
+            for (std::uint32_t e = blocks.entry_start[s]; e < blocks.entry_start[s + 1]; ++e)
+                for (std::size_t t = kW * blocks.entry_block[e]; t < kW * blocks.entry_block[e] + kW; ++t) {
+                    const std::uint32_t b = blocks.slot_particle[t];
+                    if (t <= s || b == FluidPairBlocks::kEmpty) continue;
+                    const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
+                    const double r = std::sqrt(dx * dx + dy * dy);  // not std::hypot: slower, and micrometres cannot overflow
+                    const double wo = k_old(r).w, wn = k_new(r).w;
+                    sum_old_[a] += f.mass[b] * wo;
+                    sum_old_[b] += f.mass[a] * wo;
+                    sum_new_[a] += f.mass[b] * wn;
+                    sum_new_[b] += f.mass[a] * wn;
+                }
         }
         for (std::size_t a = 0; a < n; ++a) f.rho[a] *= sum_new_[a] / sum_old_[a];
     }

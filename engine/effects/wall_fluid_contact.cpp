@@ -33,6 +33,11 @@ public:
         auto& w = world.wall;
         auto& v = world.virt;
         const std::size_t nw = w.size();
+        const std::uint32_t n = static_cast<std::uint32_t>(world.fluid.size());
+        if (n < WorkerPool::kMinSplit) {  // one thread on any thread count: one pass
+            pairForces(world, 0, n, w.fx.data(), w.fy.data(), v.fx.data(), v.fy.data());
+            return;
+        }
         // The pairs of each half of the fluid on the thread that owns that half (WorkerPool::forHalves), so the
         // near-wall particles' forces stay in their thread's cache. The first half's reactions go straight onto
         // the beads, the second's into its own sums added after it: the same bits on any thread count.
@@ -40,15 +45,15 @@ public:
         reaction_y_.resize(2 * nw);
         auto lane = [&](int l) {
             if (l == 0) {
-                pairForces(world, 0, w.fx.data(), w.fy.data(), v.fx.data(), v.fy.data());
+                pairForces(world, 0, n / 2, w.fx.data(), w.fy.data(), v.fx.data(), v.fy.data());
             } else {
                 std::fill(reaction_x_.begin(), reaction_x_.end(), 0.0);
                 std::fill(reaction_y_.begin(), reaction_y_.end(), 0.0);
-                pairForces(world, 1, reaction_x_.data(), reaction_y_.data(), reaction_x_.data() + nw,
+                pairForces(world, n / 2, n, reaction_x_.data(), reaction_y_.data(), reaction_x_.data() + nw,
                            reaction_y_.data() + nw);
             }
         };
-        WorkerPool::forHalves(world.pool, world.fluid.size(), lane);
+        WorkerPool::forHalves(world.pool, n, lane);
         for (std::size_t c = 0; c < nw; ++c) {
             w.fx[c] += reaction_x_[c];
             w.fy[c] += reaction_y_[c];
@@ -69,16 +74,15 @@ public:
     }
 
 private:
-    // The contact of the fluid particles in half `half` of the indices; reactions subtracted from the given
-    // bead (bx, by) and virtual bead (vx, vy) force arrays [N].
-    void pairForces(World& world, int half, double* bx, double* by, double* vx, double* vy) const {
+    // The contact of the fluid particles first .. last - 1; reactions subtracted from the given bead (bx, by)
+    // and virtual bead (vx, vy) force arrays [N].
+    void pairForces(World& world, std::uint32_t first, std::uint32_t last, double* bx, double* by, double* vx,
+                    double* vy) const {
         auto& f = world.fluid;
         const auto& w = world.wall;
         const auto& v = world.virt;
         const auto& p = world.contact_pairs;
         const std::size_t nw = w.size();
-        const std::uint32_t first = static_cast<std::uint32_t>(half == 0 ? 0 : f.size() / 2);
-        const std::uint32_t last = static_cast<std::uint32_t>(half == 0 ? f.size() / 2 : f.size());
         const double rc2 = rc_m_ * rc_m_;
         // Only the pairs that were within r_c + skin at the rebuild can be within r_c now.
         const std::size_t n = p.forcePairs();
