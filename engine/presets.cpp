@@ -23,7 +23,7 @@ const char* const kDensityEffects[] = {"continuity_density", "shepard_density"};
 }  // namespace
 
 // Picked from the Pareto front of `cellsim bench accuracy --out out/accuracy` (docs/accuracy.md: the run of
-// 2026-12-12 15:53 UTC with the pair blocks of four, 17 runs in 501 s, the other core busy). Each preset's numbers are its own row of
+// 2026-12-12 18:07 UTC with the threads keeping their halves, 17 runs in 446 s, the other core mostly idle). Each preset's numbers are its own row of
 // that run ("preset" group), measured exactly as applyPreset applies it. Errors in % (absolute values); costs
 // on one core (timings repeat to about +-15 % with the machine's load). The Young-Laplace and hoop-strain
 // errors scatter by about +-1.5 % from one resolution to the next at N_f <= 500 (the edge settling of MODEL
@@ -34,17 +34,17 @@ const std::vector<Preset>& presets() {
          {"numerics.dt_mode=follow_limit", "numerics.dt_safety=0.9", "numerics.dt_s=1e-5", "numerics.kernel=quartic"},
          "continuity_density",
          // turgor, Young-Laplace, hoop strain, dried X/X0, dried A/A0 vs the finest run [%]
-         {0.0005, 0.15, 0.06, 0.0002, 1.50},
+         {0.0002, 0.15, 0.07, 0.0002, 1.77},
          // wall s per simulated us, wall s to the fresh steady state
-         {0.0021, 0.21}},
+         {0.0020, 0.20}},
         {"balanced", "N_f 1000, dt 0.75 of the limit: about half a percent", 1000,
          {"numerics.dt_mode=follow_limit", "numerics.dt_safety=0.75", "numerics.dt_s=1e-5", "numerics.kernel=quartic"},
-         "continuity_density", {0.0003, 0.45, 0.44, 0.0022, 0.32}, {0.017, 2.4}},
+         "continuity_density", {0.0003, 0.50, 0.49, 0.0002, 0.45}, {0.016, 2.4}},
         {"publication", "N_f 4000, dt 0.9 of the limit: the finest resolution measured, below 0.1 %", 4000,
          {"numerics.dt_mode=follow_limit", "numerics.dt_safety=0.9", "numerics.dt_s=1e-5", "numerics.kernel=quartic"},
          "continuity_density",
          // dried A/A0: no finer run to compare with; the Richardson estimate of its resolution error
-         {0.0005, 0.010, 0.001, 0.0008, 0.0002}, {0.11, 13.6}},
+         {0.0003, 0.006, 0.016, 0.0011, 0.005}, {0.11, 11.0}},
     };
     return table;
 }

@@ -1,7 +1,7 @@
-// The fused fluid pair pass (engine/fluid_pair_pass.cpp) over the Verlet list regrouped into blocks of four
-// (engine/pair_blocks.cpp) against an independent all-pairs sum of the same SPH terms written out here from
-// MODEL §2.6, §2.7, §2.9: every pair within 2h counted once, none missed, for each kernel, and still so after
-// the particles moved (less than half the skin) without a rebuild.
+// The fused fluid pair pass (engine/fluid_pair_pass.cpp) over the pair blocks of four (engine/pair_blocks.cpp)
+// against an independent all-pairs sum of the same SPH terms written out here from MODEL §2.6, §2.7, §2.9:
+// every pair within 2h counted once, none missed, for each kernel, and still so after the particles moved
+// (less than half the skin) without a rebuild. The blocks themselves against all pairs within their cutoff.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include "engine/fluid_pair_pass.hpp"
 #include "engine/kernel.hpp"
 #include "engine/neighbour_search.hpp"
+#include "engine/pair_blocks.hpp"
 #include "engine/world.hpp"
 
 using namespace cellsim;
@@ -169,4 +170,54 @@ TEST_CASE("fluid pair blocks: every particle in one slot, blocks of near particl
                 widest = std::max(widest, std::abs(w.fluid.x[p] - w.fluid.x[q]));
             }
     CHECK(widest < 4.0 * w.smoothing_length_m);
+}
+
+TEST_CASE("pair blocks found from the bands: every pair within the cutoff, no block without one, the halves") {
+    std::vector<double> mp;
+    const World w = jitteredDisc(KernelType::Quartic, 11, mp);
+    const auto& f = w.fluid;
+    const double h = w.smoothing_length_m;
+    // 2h + 0.3h reaches two bands of 1.25 h; 2h + 20h would reach 18, more than the search holds (kMaxReach),
+    // so the builder raises the band height: both must find the same pairs.
+    for (double cutoff_m : {2.3 * h, 22.0 * h}) {
+        CAPTURE(cutoff_m / h);
+        PairBlockBuilder builder;
+        FluidPairBlocks b;
+        builder.build(f.x, f.y, cutoff_m, 1.25 * h, nullptr, b);
+        constexpr std::size_t W = FluidPairBlocks::kWidth;
+        auto listed = [&](std::size_t s, std::size_t block) {
+            return std::find(b.entry_block.begin() + b.entry_start[s], b.entry_block.begin() + b.entry_start[s + 1],
+                             static_cast<std::uint32_t>(block)) != b.entry_block.begin() + b.entry_start[s + 1];
+        };
+        std::size_t missing = 0, needless = 0, pairs = 0;
+        for (std::size_t p = 0; p < f.size(); ++p)
+            for (std::size_t q = p + 1; q < f.size(); ++q)
+                if (std::hypot(f.x[p] - f.x[q], f.y[p] - f.y[q]) < cutoff_m) {
+                    ++pairs;
+                    const std::size_t lo = std::min(b.particle_slot[p], b.particle_slot[q]);
+                    const std::size_t hi = std::max(b.particle_slot[p], b.particle_slot[q]);
+                    if (!listed(lo, hi / W)) ++missing;
+                }
+        for (std::size_t s = 0; s + 1 < b.entry_start.size(); ++s)
+            for (std::uint32_t e = b.entry_start[s]; e < b.entry_start[s + 1]; ++e) {
+                bool partner = false;
+                for (std::size_t t = W * b.entry_block[e]; t < W * b.entry_block[e] + W; ++t) {
+                    const std::uint32_t p = b.slot_particle[s], q = b.slot_particle[t];
+                    if (t > s && q != FluidPairBlocks::kEmpty &&
+                        std::hypot(f.x[p] - f.x[q], f.y[p] - f.y[q]) < cutoff_m)
+                        partner = true;
+                }
+                if (!partner) ++needless;
+            }
+        REQUIRE(pairs > 0);
+        CHECK(missing == 0);
+        CHECK(needless == 0);
+        // Slot and particle maps are inverse; half_slot has N_f/2 particles below it.
+        std::size_t below = 0;
+        for (std::size_t a = 0; a < f.size(); ++a) {
+            CHECK(b.slot_particle[b.particle_slot[a]] == a);
+            if (b.particle_slot[a] < b.half_slot) ++below;
+        }
+        CHECK(below == f.size() / 2);
+    }
 }

@@ -15,6 +15,7 @@
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
 #include "engine/state_file.hpp"
+#include "engine/worker_pool.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;
@@ -122,6 +123,30 @@ TEST_CASE("determinism: threads inside a step (numerics.threads = 1, 2, 3) give 
         runTo(r, 20e-6);
         REQUIRE(r.sim().world().step > 1000);
         return r.sim().stateHash();
+    };
+    const std::uint64_t one = hashWith(1);
+    CHECK(hashWith(2) == one);
+    CHECK(hashWith(3) == one);
+}
+
+TEST_CASE("determinism: threads inside a step at N_f = 5000 (every per-particle loop split in halves) give one state hash") {
+    // From WorkerPool::kMinSplit particles the per-particle loops, the sums over the fluid, the contact and the
+    // pair blocks' search run in halves on two threads; the parts are fixed, so 1, 2 and 3 threads agree.
+    auto hashWith = [](int threads) {
+        Scene s = freshScene();
+        // The fresh cell at N_f = 5000, the wall and the contact scaled with the spacing as `bench throughput`
+        // does (assets/scenes/hard/fine.toml): sqrt(5000/500) = 3.162.
+        for (const char* o : {"geometry.fluid_particles=5000", "geometry.wall_beads=316",
+                              "wall_fluid_contact.zero_force_distance_m=9.4868e-7", "wall_fluid_contact.cutoff_m=1.8974e-6",
+                              "wall_fluid_contact.strength_N=1.8974e-5"})
+            applyOverride(s, o);
+        applyOverride(s, "numerics.threads=" + std::to_string(threads));
+        Simulation sim(std::move(s));
+        REQUIRE(sim.world().fluid.size() >= WorkerPool::kMinSplit);
+        const std::uint64_t rebuilds0 = sim.neighbourRebuilds();
+        sim.run(300);
+        REQUIRE(sim.neighbourRebuilds() > rebuilds0 + 2);  // the blocks were rebuilt in halves too
+        return sim.stateHash();
     };
     const std::uint64_t one = hashWith(1);
     CHECK(hashWith(2) == one);

@@ -3,6 +3,7 @@
 // count of an earlier one: an early version did, and hung on an over-counted run).
 #include <doctest/doctest.h>
 
+#include <thread>
 #include <vector>
 
 #include "engine/worker_pool.hpp"
@@ -39,4 +40,41 @@ TEST_CASE("worker pool: forRanges visits every index from 0 to n - 1 once") {
         });
         for (std::size_t a = 0; a < n; ++a) CHECK(hits[a] == 1);
     }
+}
+
+TEST_CASE("worker pool: lane 0 runs on the calling thread (each thread keeps its half of the data)") {
+    WorkerPool pool(2);
+    const std::thread::id caller = std::this_thread::get_id();
+    int lane0_elsewhere = 0;
+    for (int it = 0; it < 1000; ++it) {
+        auto fn = [&](int lane) {
+            if (lane == 0 && std::this_thread::get_id() != caller) ++lane0_elsewhere;
+        };
+        pool.run(2, fn);
+    }
+    CHECK(lane0_elsewhere == 0);
+}
+
+TEST_CASE("worker pool: sumHalves adds the halves in the documented order, the same bits on 1 and 2 threads") {
+    // Terms whose sum depends on the order of the additions (1e16 absorbs a 1 added to it alone).
+    const std::size_t n = 2 * WorkerPool::kMinSplit + 6;  // split on two threads; halves not multiples of 4
+    std::vector<double> v(n);
+    for (std::size_t a = 0; a < n; ++a) v[a] = (a % 5 == 0) ? 1e16 * ((a % 10 == 0) ? 1.0 : -1.0) : 1.0 + 1e-3 * a;
+    // The order written out: per half, partial sums of the terms a0 + k (mod 4), the tail into the first, then
+    // (s0 + s1) + (s2 + s3); the two halves added first half first.
+    auto half = [&](std::size_t a0, std::size_t a1) {
+        double s[4] = {0, 0, 0, 0};
+        std::size_t a = a0;
+        for (; a + 4 <= a1; a += 4)
+            for (std::size_t k = 0; k < 4; ++k) s[k] += v[a + k];
+        for (; a < a1; ++a) s[0] += v[a];
+        return (s[0] + s[1]) + (s[2] + s[3]);
+    };
+    const double want = half(0, n / 2) + half(n / 2, n);
+    auto term = [&](std::size_t a) { return v[a]; };
+    const double one = WorkerPool::sumHalves<double>(nullptr, n, term);
+    WorkerPool pool(2);
+    const double two = WorkerPool::sumHalves<double>(&pool, n, term);
+    CHECK(one == want);
+    CHECK(two == want);
 }

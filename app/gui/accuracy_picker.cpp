@@ -14,7 +14,7 @@ namespace {
 
 constexpr const char* kOwnLabel = "scene's own settings";
 
-// "error up to 1.5 %, 0.21 s to steady": what the menu and the combo show next to a preset's name.
+// "error up to 1.8 %, 0.20 s to steady": what the menu and the combo show next to a preset's name.
 std::string shortExpectation(const Preset& p) {
     char text[96];
     std::snprintf(text, sizeof text, "error up to %.2g %%, %.2g s to steady", worstErrorPct(p), p.cost.wall_s_to_steady);
