@@ -70,11 +70,14 @@ bool NeighbourSearch::movedTooFar(const World& world) const {
     // Split like the per-particle loops (each thread reads the positions it wrote); any order finds the same.
     bool moved[2] = {false, false};
     WorkerPool::forHalves(world.pool, f.size(), [&](int l) {
+        // A local flag, written to moved[l] once: the two flags share a cache line.
+        bool far = false;
         const std::size_t a1 = l == 0 ? f.size() / 2 : f.size();
-        for (std::size_t a = l == 0 ? 0 : f.size() / 2; a < a1 && !moved[l]; ++a) {
+        for (std::size_t a = l == 0 ? 0 : f.size() / 2; a < a1 && !far; ++a) {
             const double dx = f.x[a] - fluid_x0_[a], dy = f.y[a] - fluid_y0_[a];
-            moved[l] = dx * dx + dy * dy > limit2;
+            far = dx * dx + dy * dy > limit2;
         }
+        moved[l] = far;
     });
     if (moved[0] || moved[1]) return true;
     const auto& w = world.wall;
@@ -112,8 +115,17 @@ void NeighbourSearch::rebuild(World& world) {
     ++rebuilds_;
     valid_ = true;
     built_h_m_ = world.smoothing_length_m;
-    fluid_x0_ = world.fluid.x;
-    fluid_y0_ = world.fluid.y;
+    // The reference positions copied by the thread that reads them every step (movedTooFar's halves): lines
+    // written on the other core cost a transfer each time they are read again (docs/performance.md).
+    const auto& f = world.fluid;
+    fluid_x0_.resize(f.size());
+    fluid_y0_.resize(f.size());
+    WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
+        std::copy(f.x.begin() + static_cast<std::ptrdiff_t>(a0), f.x.begin() + static_cast<std::ptrdiff_t>(a1),
+                  fluid_x0_.begin() + static_cast<std::ptrdiff_t>(a0));
+        std::copy(f.y.begin() + static_cast<std::ptrdiff_t>(a0), f.y.begin() + static_cast<std::ptrdiff_t>(a1),
+                  fluid_y0_.begin() + static_cast<std::ptrdiff_t>(a0));
+    });
     wall_x0_ = world.wall.x;
     wall_y0_ = world.wall.y;
 
@@ -124,7 +136,6 @@ void NeighbourSearch::rebuild(World& world) {
         // One grid of fluid particles serves both searches; cell size = the larger cutoff plus skin.
         double cell = std::max(fluid_list ? fluid_cut : 0.0,
                                      world.request.contact_pairs ? contact_cut : 0.0) + skin_m_;
-        const auto& f = world.fluid;
         double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
         if (f.size() > 0) {
             xmin = *std::min_element(f.x.begin(), f.x.end());
