@@ -102,7 +102,8 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
         const std::size_t offset = lane == 0 ? 0 : first_half;
         std::copy(lane_entries_[lane].begin(), lane_entries_[lane].end(),
                   out.entry_block.begin() + static_cast<std::ptrdiff_t>(offset));
-        for (std::size_t s = cut[lane]; s < cut[lane + 1]; ++s) out.entry_start[s] += static_cast<std::uint32_t>(offset);
+        for (std::size_t s = cut[lane]; s < cut[lane + 1]; ++s)
+            out.entry_start[s] += static_cast<std::uint32_t>(offset);
     };
     WorkerPool::forHalves(pool, n, join);
 }

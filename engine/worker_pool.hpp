@@ -4,8 +4,9 @@
 // run(lanes, fn) calls fn(lane) once for every lane in [0, lanes) and returns when all are done. The caller
 // runs lane 0 and the workers claim the others, so with one lane per thread the same part of every loop runs
 // on the same core step after step; a worker that has not claimed its lane shortly after the caller finished
-// (asleep, or not scheduled on a busy machine) has it run by the caller instead. Callers give every lane its own outputs and reduce them in lane order, so which
-// thread ran a lane never changes a result (docs/determinism.md).
+// (asleep, or not scheduled on a busy machine) has it run by the caller instead. Callers give every lane its
+// own outputs and reduce them in lane order, so which thread ran a lane never changes a result
+// (docs/determinism.md).
 #include <array>
 #include <atomic>
 #include <cstddef>

@@ -129,7 +129,7 @@ TEST_CASE("determinism: threads inside a step (numerics.threads = 1, 2, 3) give 
     CHECK(hashWith(3) == one);
 }
 
-TEST_CASE("determinism: threads inside a step at N_f = 5000 (every per-particle loop split in halves) give one state hash") {
+TEST_CASE("determinism: threads inside a step at N_f = 5000 (per-particle loops in halves) give one state hash") {
     // From WorkerPool::kMinSplit particles the per-particle loops, the sums over the fluid, the contact and the
     // pair blocks' search run in halves on two threads; the parts are fixed, so 1, 2 and 3 threads agree.
     auto hashWith = [](int threads) {
@@ -137,8 +137,8 @@ TEST_CASE("determinism: threads inside a step at N_f = 5000 (every per-particle 
         // The fresh cell at N_f = 5000, the wall and the contact scaled with the spacing as `bench throughput`
         // does (assets/scenes/hard/fine.toml): sqrt(5000/500) = 3.162.
         for (const char* o : {"geometry.fluid_particles=5000", "geometry.wall_beads=316",
-                              "wall_fluid_contact.zero_force_distance_m=9.4868e-7", "wall_fluid_contact.cutoff_m=1.8974e-6",
-                              "wall_fluid_contact.strength_N=1.8974e-5"})
+                              "wall_fluid_contact.zero_force_distance_m=9.4868e-7",
+                              "wall_fluid_contact.cutoff_m=1.8974e-6", "wall_fluid_contact.strength_N=1.8974e-5"})
             applyOverride(s, o);
         applyOverride(s, "numerics.threads=" + std::to_string(threads));
         Simulation sim(std::move(s));

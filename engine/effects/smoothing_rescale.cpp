@@ -71,7 +71,8 @@ private:
                     const std::uint32_t b = blocks.slot_particle[t];
                     if (t <= s || b == FluidPairBlocks::kEmpty) continue;
                     const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
-                    const double r = std::sqrt(dx * dx + dy * dy);  // not std::hypot: slower, and micrometres cannot overflow
+                    // not std::hypot: slower, and micrometres cannot overflow
+                    const double r = std::sqrt(dx * dx + dy * dy);
                     const double wo = k_old(r).w, wn = k_new(r).w;
                     sum_old_[a] += f.mass[b] * wo;
                     sum_old_[b] += f.mass[a] * wo;
