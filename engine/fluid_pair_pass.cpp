@@ -201,7 +201,7 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
     const std::size_t ns = blocks.slot_particle.size();
     if (blocks.entry_start.size() != ns + 1 || ns < f.size() || blocks.particle_slot.size() != f.size() ||
         blocks.half_slot > ns)
-        throw std::logic_error("fluid pair pass: the pair blocks were not built with the Verlet list");
+        throw std::logic_error("fluid pair pass: the pair blocks were not built for these particles");
     const int mask = termMask(t);
 
     // Inputs in slot order; padding slots sit far away (every lane against them is masked) with zero mass.
@@ -216,9 +216,9 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
     const std::array<std::size_t, kPairLanes + 1> cut{0, blocks.half_slot, ns};
     WorkerPool::forHalves(pool, f.size(), [&](int l) {
         const std::size_t s0 = cut[static_cast<std::size_t>(l)], s1 = cut[static_cast<std::size_t>(l) + 1];
-        for (std::size_t l = 0; l < kPairLanes * 3; ++l)
-            std::fill(lane_acc_.begin() + static_cast<std::ptrdiff_t>(l * ns + s0),
-                      lane_acc_.begin() + static_cast<std::ptrdiff_t>(l * ns + s1), 0.0);
+        for (std::size_t k = 0; k < kPairLanes * 3; ++k)  // every lane's three sums
+            std::fill(lane_acc_.begin() + static_cast<std::ptrdiff_t>(k * ns + s0),
+                      lane_acc_.begin() + static_cast<std::ptrdiff_t>(k * ns + s1), 0.0);
         for (std::size_t s = s0; s < s1; ++s) {
             const std::uint32_t a = blocks.slot_particle[s];
             if (a == FluidPairBlocks::kEmpty) {

@@ -115,17 +115,9 @@ void NeighbourSearch::rebuild(World& world) {
     ++rebuilds_;
     valid_ = true;
     built_h_m_ = world.smoothing_length_m;
-    // The reference positions copied by the thread that reads them every step (movedTooFar's halves): lines
-    // written on the other core cost a transfer each time they are read again (docs/performance.md).
     const auto& f = world.fluid;
-    fluid_x0_.resize(f.size());
-    fluid_y0_.resize(f.size());
-    WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
-        std::copy(f.x.begin() + static_cast<std::ptrdiff_t>(a0), f.x.begin() + static_cast<std::ptrdiff_t>(a1),
-                  fluid_x0_.begin() + static_cast<std::ptrdiff_t>(a0));
-        std::copy(f.y.begin() + static_cast<std::ptrdiff_t>(a0), f.y.begin() + static_cast<std::ptrdiff_t>(a1),
-                  fluid_y0_.begin() + static_cast<std::ptrdiff_t>(a0));
-    });
+    fluid_x0_ = f.x;
+    fluid_y0_ = f.y;
     wall_x0_ = world.wall.x;
     wall_y0_ = world.wall.y;
 
@@ -372,13 +364,7 @@ void NeighbourSearch::refreshNearWall(World& world) const {
     const double lim2 = lim * lim;
     const std::size_t nw = world.wall.size();
     const auto& p = world.contact_pairs;
-    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves); on one thread one pass
-    // (a flag does not depend on the order the pairs are visited in).
-    const bool split = world.pool && world.pool->threads() > 1 && f.size() >= WorkerPool::kMinSplit;
-    auto lane = [&](int half) {
-        const std::uint32_t first = static_cast<std::uint32_t>(!split || half == 0 ? 0 : f.size() / 2);
-        const std::uint32_t last = static_cast<std::uint32_t>(split && half == 0 ? f.size() / 2 : f.size());
-        if (!split && half == 1) return;
+    auto flag = [&](std::uint32_t first, std::uint32_t last) {  // the particles first .. last - 1
         std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
         for (std::size_t q = 0; q < p.fluid.size(); ++q) {
             const std::uint32_t a = p.fluid[q], c = p.centre[q];
@@ -389,7 +375,11 @@ void NeighbourSearch::refreshNearWall(World& world) const {
             if (dx * dx + dy * dy < lim2) f.near_wall[a] = 1;
         }
     };
-    WorkerPool::forHalves(world.pool, f.size(), lane);
+    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves); on one thread one pass
+    // (a flag does not depend on the order the pairs are visited in).
+    const std::uint32_t n = static_cast<std::uint32_t>(f.size());
+    if (!world.pool || world.pool->threads() == 1 || n < WorkerPool::kMinSplit) return flag(0, n);
+    WorkerPool::forHalves(world.pool, n, [&](int half) { half == 0 ? flag(0, n / 2) : flag(n / 2, n); });
 }
 
 }  // namespace cellsim

@@ -8,6 +8,7 @@
 
 #include "engine/kernel.hpp"
 #include "engine/turgor.hpp"
+#include "engine/worker_pool.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;
@@ -161,6 +162,45 @@ TEST_CASE("wall_fluid_contact: (12,4) shifted force on a fluid particle, reactio
     CHECK(w.fluid.fy[0] == doctest::Approx(expected).epsilon(1e-12));
     CHECK(w.virt.fy[0] == doctest::Approx(-expected).epsilon(1e-12));
     CHECK(w.wall.fy[0] == 0.0);
+}
+
+TEST_CASE("wall_fluid_contact with the fluid in halves (N_f >= the split size): every reaction reaches its bead") {
+    // From WorkerPool::kMinSplit particles the contact runs per half of the fluid, the second half's reactions
+    // summed apart and added after the first's; a particle of each half pushes on bead 0, one of the second
+    // half on virtual bead 0. Same forces on one thread and on two, and none lost.
+    const std::size_t n = WorkerPool::kMinSplit + 2;
+    for (int threads : {1, 2}) {
+        CAPTURE(threads);
+        World w;
+        resizeWall(w, 3);
+        w.wall.x = {0.0, 1e-3, 0.0};
+        w.wall.y = {0.0, 0.0, 1e-3};
+        w.virt.x = {0.5e-3, 0.5e-3, 0.0};
+        w.virt.y = {0.0, 0.5e-3, 0.5e-3};
+        resizeFluid(w, n, 3.2e-12, 1000);
+        std::fill(w.fluid.x.begin(), w.fluid.x.end(), 0.3e-3);  // far from every centre
+        std::fill(w.fluid.y.begin(), w.fluid.y.end(), 0.3e-3);
+        const double d = 2.5e-6 / std::sqrt(2.0);  // 2.5 um along the diagonal
+        w.fluid.x[0] = 2.5e-6, w.fluid.y[0] = 0.0;        // first half, +x of bead 0
+        w.fluid.x[n - 1] = d, w.fluid.y[n - 1] = d;        // second half, diagonal of bead 0
+        w.fluid.x[n - 2] = 0.5e-3 + d, w.fluid.y[n - 2] = d;  // second half, diagonal of virtual bead 0
+        w.contact_pairs.fluid = {0, static_cast<std::uint32_t>(n - 1), static_cast<std::uint32_t>(n - 2)};
+        w.contact_pairs.centre = {0, 0, 3};
+        WorkerPool pool(threads);
+        w.pool = &pool;
+        auto e = makeEffect("wall_fluid_contact");
+        e->configure(w);
+        e->run(Phase::Forces, w);
+        const double expected = 6e-5 * (std::pow(1.2, 12) - std::pow(1.2, 4) - (std::pow(0.5, 12) - std::pow(0.5, 4)));
+        const double diagonal = expected / std::sqrt(2.0);  // each component of the diagonal pushes
+        CHECK(w.fluid.fx[0] == doctest::Approx(expected).epsilon(1e-12));
+        CHECK(w.fluid.fx[n - 1] == doctest::Approx(diagonal).epsilon(1e-12));
+        CHECK(w.fluid.fy[n - 2] == doctest::Approx(diagonal).epsilon(1e-12));
+        CHECK(w.wall.fx[0] == doctest::Approx(-expected - diagonal).epsilon(1e-12));
+        CHECK(w.wall.fy[0] == doctest::Approx(-diagonal).epsilon(1e-12));
+        CHECK(w.virt.fx[0] == doctest::Approx(-diagonal).epsilon(1e-12));
+        CHECK(w.virt.fy[0] == doctest::Approx(-diagonal).epsilon(1e-12));
+    }
 }
 
 TEST_CASE("pressure and continuity on two particles against the hand-computed quartic kernel") {
