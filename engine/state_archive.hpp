@@ -37,7 +37,9 @@ public:
         std::uint64_t n = v.size();
         io(n);
         if (!saving_) {
-            need(n * sizeof(T));
+            // The count is checked against the bytes left before it is multiplied: a count near 2^64 / 8 from
+            // a damaged file would wrap n * sizeof(T) round to a small number (found by fuzz_state).
+            if (n > (bytes_.size() - pos_) / sizeof(T)) fail("truncated (an array longer than the data it holds)");
             v.resize(n);
         }
         if (n == 0) return;

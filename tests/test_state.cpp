@@ -14,6 +14,7 @@
 #include "engine/input_error.hpp"
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
+#include "engine/state_archive.hpp"
 #include "engine/state_file.hpp"
 #include "engine/worker_pool.hpp"
 #include "test_support.hpp"
@@ -127,6 +128,23 @@ TEST_CASE("determinism: threads inside a step (numerics.threads = 1, 2, 3) give 
     const std::uint64_t one = hashWith(1);
     CHECK(hashWith(2) == one);
     CHECK(hashWith(3) == one);
+}
+
+TEST_CASE("a state array whose count wraps round when multiplied by its element size is refused") {
+    // Found by fuzz_state: a count of 2^61 + 1 doubles needs 2^64 + 8 bytes, which wraps to 8; the loader must
+    // refuse it as truncated instead of trying to allocate 2^61 doubles.
+    std::vector<std::uint8_t> bytes(16, 0);
+    const std::uint64_t count = (std::uint64_t{1} << 61) + 1;
+    std::memcpy(bytes.data(), &count, sizeof count);
+    StateArchive ar = StateArchive::reader(bytes, "damaged.state");
+    std::vector<double> v;
+    try {
+        ar.io(v);
+        FAIL("a count of 2^61 + 1 doubles in 16 bytes was accepted");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()).find("damaged.state: state file: truncated") != std::string::npos);
+    }
+    CHECK(v.empty());
 }
 
 TEST_CASE("determinism: threads inside a step at N_f = 5000 (per-particle loops in halves) give one state hash") {
