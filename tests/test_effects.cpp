@@ -164,11 +164,12 @@ TEST_CASE("wall_fluid_contact: (12,4) shifted force on a fluid particle, reactio
     CHECK(w.wall.fy[0] == 0.0);
 }
 
-TEST_CASE("wall_fluid_contact with the fluid in halves (N_f >= the split size): every reaction reaches its bead") {
-    // From WorkerPool::kMinSplit particles the contact runs per half of the fluid, the second half's reactions
-    // summed apart and added after the first's; a particle of each half pushes on bead 0, one of the second
-    // half on virtual bead 0. Same forces on one thread and on two, and none lost.
-    const std::size_t n = WorkerPool::kMinSplit + 2;
+TEST_CASE("wall_fluid_contact with the fluid in halves (N_f >= 4096): every reaction reaches its bead") {
+    // From 4096 particles (kHalvesFrom, engine/effects/wall_fluid_contact.cpp) the contact runs per half of the
+    // fluid, the second half's reactions summed apart and added after the first's; a particle of each half
+    // pushes on bead 0, one of the second half on virtual bead 0. Same forces on one thread and on two, and
+    // none lost.
+    const std::size_t n = 4096 + 2;
     for (int threads : {1, 2}) {
         CAPTURE(threads);
         World w;

@@ -14,6 +14,11 @@ namespace cellsim::effects {
 namespace {
 
 class WallFluidContact final : public Effect {
+    // From this many fluid particles the contact is summed per half of the fluid (below: one pass). Part of
+    // the arithmetic (the order of each bead's reactions), so fixed here and not tied to the thread pool's
+    // split size, which only decides who runs a half: changing it changes results in between by round-off.
+    static constexpr std::uint32_t kHalvesFrom = 4096;
+
 public:
     using Effect::Effect;
     void configure(World& world) override {
@@ -34,7 +39,7 @@ public:
         auto& v = world.virt;
         const std::size_t nw = w.size();
         const std::uint32_t n = static_cast<std::uint32_t>(world.fluid.size());
-        if (n < WorkerPool::kMinSplit) {  // one thread on any thread count: one pass
+        if (n < kHalvesFrom) {  // one pass, on any thread count
             pairForces(world, 0, n, w.fx.data(), w.fy.data(), v.fx.data(), v.fy.data());
             return;
         }
