@@ -2,8 +2,8 @@
 // The symmetric fluid pair sums that read the same kernel gradient, evaluated in one loop (MODEL §2.6, §2.7,
 // §2.9). The effects that own the physics (continuity_density, pressure, morris_viscosity) register their term
 // in World::pair_terms when configured; the stepper then runs this pass once per step, after the density phase,
-// over the Verlet list regrouped into blocks of four (engine/pair_blocks.hpp): each particle against four
-// partners at once, distance, support test and kernel computed in the loop, nothing stored per pair.
+// over the pair blocks of four (engine/pair_blocks.hpp): each particle against four partners at once,
+// distance, support test and kernel computed in the loop, nothing stored per pair.
 // An effect run on its own (a unit test with hand-made pairs) sums its term alone over the stored active pairs
 // with the same per-pair code (sumStoredPairs).
 #include <cstddef>

@@ -167,13 +167,17 @@ void NeighbourSearch::rebuild(World& world) {
     if (world.request.wall_pairs) buildWallPairs(world, world.request.wall_cutoff_m + skin_m_);
 }
 
-void NeighbourSearch::appendFluidPairs(const World& world, int row0, int row1, double cutoff_m,
-                                       std::vector<std::uint32_t>& out_i, std::vector<std::uint32_t>& out_j) const {
+void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
+    // Only effects that need stored pairs (XSPH, Shepard density) ask for the list; the fused pair pass reads
+    // the pair blocks, found without it.
+    auto& p = world.fluid_pairs;
+    p.list_i.clear();
+    p.list_j.clear();
     const auto& f = world.fluid;
     const double c2 = cutoff_m * cutoff_m;
     // Half stencil: own cell (j > i) and four of the eight neighbour cells, so each pair appears once.
     static constexpr int kStencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-    for (int cy = row0; cy < row1; ++cy) {
+    for (int cy = 0; cy < ny_; ++cy) {
         for (int cx = 0; cx < nx_; ++cx) {
             const std::uint32_t c = static_cast<std::uint32_t>(cy * nx_ + cx);
             for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
@@ -182,8 +186,8 @@ void NeighbourSearch::appendFluidPairs(const World& world, int row0, int row1, d
                     const std::uint32_t b = cell_particles_[t];
                     const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
                     if (dx * dx + dy * dy < c2) {
-                        out_i.push_back(std::min(a, b));
-                        out_j.push_back(std::max(a, b));
+                        p.list_i.push_back(std::min(a, b));
+                        p.list_j.push_back(std::max(a, b));
                     }
                 }
                 for (const auto& st : kStencil) {
@@ -194,52 +198,16 @@ void NeighbourSearch::appendFluidPairs(const World& world, int row0, int row1, d
                         const std::uint32_t b = cell_particles_[t];
                         const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
                         if (dx * dx + dy * dy < c2) {
-                            out_i.push_back(std::min(a, b));
-                            out_j.push_back(std::max(a, b));
+                            p.list_i.push_back(std::min(a, b));
+                            p.list_j.push_back(std::max(a, b));
                         }
                     }
                 }
             }
         }
     }
-}
-
-void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
-    auto& p = world.fluid_pairs;
-    p.list_i.clear();
-    p.list_j.clear();
-    // Rows of cells cut into one range per thread, each appending to its own list, joined in row order: the
-    // list is the same, pair for pair, whatever the thread count.
-    const int parts = world.pool ? world.pool->threads() : 1;
-    if (parts == 1) {
-        appendFluidPairs(world, 0, ny_, cutoff_m, p.list_i, p.list_j);
-    } else {
-        part_i_.resize(static_cast<std::size_t>(parts));
-        part_j_.resize(static_cast<std::size_t>(parts));
-        auto lane = [&](int l) {
-            // Append to vectors held by this thread: the parts' vectors share cache lines, and every append
-            // writes an end pointer (the lanes slowed each other down by half).
-            std::vector<std::uint32_t> li, lj;
-            li.swap(part_i_[static_cast<std::size_t>(l)]);
-            lj.swap(part_j_[static_cast<std::size_t>(l)]);
-            li.clear();
-            lj.clear();
-            appendFluidPairs(world, ny_ * l / parts, ny_ * (l + 1) / parts, cutoff_m, li, lj);
-            li.swap(part_i_[static_cast<std::size_t>(l)]);
-            lj.swap(part_j_[static_cast<std::size_t>(l)]);
-        };
-        world.pool->run(parts, lane);
-        for (int l = 0; l < parts; ++l) {
-            const auto& li = part_i_[static_cast<std::size_t>(l)];
-            const auto& lj = part_j_[static_cast<std::size_t>(l)];
-            p.list_i.insert(p.list_i.end(), li.begin(), li.end());
-            p.list_j.insert(p.list_j.end(), lj.begin(), lj.end());
-        }
-    }
     // Size the active arrays for the whole list once per rebuild: the per-step refresh fills a prefix.
-    // Without a request for them (only the fused pair pass reads the list) they stay empty.
     p.count = 0;
-    if (!world.request.fluid_pairs) return;
     const std::size_t n = p.list_i.size();
     for (auto* v : {&p.i, &p.j}) v->resize(n);
     for (auto* v : {&p.dx, &p.dy, &p.r2, &p.grad}) v->resize(n);

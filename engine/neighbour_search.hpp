@@ -39,9 +39,6 @@ private:
     void rebuild(World& world);
     bool movedTooFar(const World& world) const;
     void buildFluidPairs(World& world, double cutoff_m);
-    // Pairs within cutoff_m found from the cells of rows [row0, row1), appended.
-    void appendFluidPairs(const World& world, int row0, int row1, double cutoff_m, std::vector<std::uint32_t>& out_i,
-                          std::vector<std::uint32_t>& out_j) const;
     void buildContactPairs(World& world, double cutoff_m, double force_cutoff_m);
     void buildWallPairs(World& world, double cutoff_m);
     void buildFluidBlocks(World& world);
@@ -60,7 +57,6 @@ private:
     std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
     std::vector<std::uint32_t> near_only_fluid_, near_only_centre_;  // contact pairs beyond the force cutoff
     PairBlockBuilder block_builder_;
-    std::vector<std::vector<std::uint32_t>> part_i_, part_j_;  // per-thread pieces of the fluid list, reused
 };
 
 // Recomputes virtual bead positions and velocities (midpoints of the segments, MODEL §1.3) from v*.

@@ -61,7 +61,6 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
     out.slot_particle.resize(ns);
     out.particle_slot.resize(n);
     out.entry_start.resize(ns + 1);
-    slot_band_.resize(ns);
     slot_x_.resize(ns);
     slot_y_.resize(ns);
     // Lay out the bands (sort each by x, ties by index) in two halves of the bands, then find each half's
@@ -79,21 +78,16 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
                 out.particle_slot[*it] = static_cast<std::uint32_t>(s);
                 slot_x_[s] = x_m[*it];
                 slot_y_[s] = y_m[*it];
-                slot_band_[s] = static_cast<std::uint32_t>(b);
             }
             for (; s < band_first_slot_[b + 1]; ++s) {
                 out.slot_particle[s] = FluidPairBlocks::kEmpty;
                 slot_x_[s] = slot_y_[s] = kFarAway_m;
-                slot_band_[s] = static_cast<std::uint32_t>(b);
             }
         }
     };
     WorkerPool::forHalves(pool, n, layOut);
     const std::size_t cut[3] = {0, out.half_slot, ns};
-    auto search = [&](int lane) {
-        lane_entries_[lane].clear();
-        searchSlots(cut[lane], cut[lane + 1], cutoff_m, out, lane_entries_[lane]);
-    };
+    auto search = [&](int lane) { searchSlots(cut[lane], cut[lane + 1], cutoff_m, out, lane_entries_[lane]); };
     WorkerPool::forHalves(pool, n, search);
     const std::size_t first_half = lane_entries_[0].size();
     out.entry_block.resize(first_half + lane_entries_[1].size());
@@ -125,7 +119,7 @@ void PairBlockBuilder::searchSlots(std::size_t s0, std::size_t s1, double cutoff
     for (std::size_t s = s0; s < s1; ++s) {
         out.entry_start[s] = static_cast<std::uint32_t>(entries.size());
         if (out.slot_particle[s] == FluidPairBlocks::kEmpty) continue;
-        const std::size_t b = slot_band_[s];
+        const std::size_t b = static_cast<std::size_t>(band_[out.slot_particle[s]]);
         if (b != band) {
             band = b;
             for (std::size_t k = 0; k <= reach && b + k < nb; ++k) lo[k] = hi[k] = band_first_slot_[b + k];

@@ -37,7 +37,6 @@ private:
     std::vector<std::uint32_t> order_, count_, scratch_;
     std::vector<std::int64_t> band_;
     std::vector<std::size_t> band_first_slot_;  // band b: slots band_first_slot_[b] .. band_first_slot_[b + 1]
-    std::vector<std::uint32_t> slot_band_;      // slot -> its band
     std::vector<double> slot_x_, slot_y_;       // positions in slot order [m]; padding far away
     std::vector<std::uint32_t> lane_entries_[2];
     std::size_t reach_bands_ = 0;  // bands above a slot's own that the cutoff reaches
