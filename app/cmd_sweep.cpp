@@ -1,7 +1,8 @@
 // cellsim sweep: every drying state of a scene to steady state, and the paper's figure 4 from them.
 // A per-case scene ([[state]] tables, protocol P1) runs its states in parallel (--jobs); a continuous scene
 // (protocol P2) is one run whose stages marked `state = true` are the states (the drying path matters: each
-// level starts from the one before, as in an oven). Either way every state's run writes
+// level starts from the one before, as in an oven); with `steady_state.branch_holds` its states' holds run as
+// branches off the drying path, on --jobs threads (engine/branched_sweep.hpp). Either way every state's run writes
 // DIR/states/NN/stages.csv and a state file per stage end, and the figures are made from those files, so
 // `--emit-jobs` (one `cellsim run` line per state, for GNU parallel or a Slurm array) and `--merge` give the
 // same outputs as a local sweep.
@@ -21,7 +22,9 @@
 #include "engine/input_error.hpp"
 #include "engine/output/atomic_file.hpp"
 #include "engine/output/run_outputs.hpp"
+#include "engine/branched_sweep.hpp"
 #include "engine/runner.hpp"
+#include "engine/state_file.hpp"
 #include "engine/scene.hpp"
 #include "engine/sweep.hpp"
 #ifdef CELLSIM_HAVE_RENDER
@@ -49,17 +52,36 @@ std::string stateDir(const fs::path& out, std::size_t j) {
     return (out / "states" / name).string();
 }
 
-// One state's run: the scene's protocol to its end; stages.csv and a state file at each stage end.
-void runState(const Scene& scene, const std::string& dir) {
+std::string stageFile(const std::string& dir, std::size_t stage) {
+    char name[48];  // "stage_" + up to 20 digits + ".state": never truncated
+    std::snprintf(name, sizeof name, "stage_%02zu.state", stage + 1);
+    return (fs::path(dir) / name).string();
+}
+
+// A continuous scene with branched holds (engine/branched_sweep.hpp): the same files as an unbranched run.
+void runBranchedState(const Scene& scene, const std::string& dir, int jobs) {
+    std::mutex mutex;
+    const BranchedRunResult r = runBranched(scene, jobs, [&](const StageEnd& end) {
+        writeStateFile(stageFile(dir, end.record.index), end.state);
+        std::lock_guard<std::mutex> lock(mutex);
+        std::fprintf(stderr, "  stage %zu/%zu done%s: %s\n", end.record.index + 1, scene.stages.size(),
+                     end.on_branch ? " (its branch)" : "", end.record.label.c_str());
+    });
+    writeFileAtomic((fs::path(dir) / "stages.csv").string(), stagesCsv(r.records, r.height_m));
+    std::fprintf(stderr, "  %llu steps: %llu on the drying path, %llu on the branches\n",
+                 static_cast<unsigned long long>(r.path_steps + r.branch_steps),
+                 static_cast<unsigned long long>(r.path_steps), static_cast<unsigned long long>(r.branch_steps));
+}
+
+// One state's run: the scene's protocol to its end; stages.csv and a state file at each stage end. `jobs`
+// threads serve a continuous scene's branched holds.
+void runState(const Scene& scene, const std::string& dir, int jobs) {
     fs::create_directories(dir);
+    if (branchesHolds(scene)) return runBranchedState(scene, dir, jobs);
     Runner runner{Scene(scene)};
     std::size_t saved = 0;
     while (runner.advance(RunTarget{-1, true}) || runner.protocol().records().size() > saved) {
-        while (runner.protocol().records().size() > saved) {
-            char name[48];  // "stage_" + up to 20 digits + ".state": never truncated
-            std::snprintf(name, sizeof name, "stage_%02zu.state", ++saved);
-            runner.save((fs::path(dir) / name).string());
-        }
+        for (; runner.protocol().records().size() > saved; ++saved) runner.save(stageFile(dir, saved));
         if (!runner.healthy() || runner.protocol().done()) break;
     }
     writeFileAtomic((fs::path(dir) / "stages.csv").string(),
@@ -92,7 +114,7 @@ void runAll(const std::vector<Scene>& scenes, const fs::path& out, int jobs) {
     auto worker = [&] {
         for (std::size_t j; (j = next++) < scenes.size();) {
             try {
-                runState(scenes[j], stateDir(out, j));
+                runState(scenes[j], stateDir(out, j), scenes.size() == 1 ? jobs : 1);
                 std::lock_guard<std::mutex> lock(mutex);
                 std::fprintf(stderr, "  state %zu/%zu done\n", j + 1, scenes.size());
             } catch (const std::exception& e) {
@@ -259,8 +281,9 @@ int sweep(const SweepArgs& a) {
     if (a.scene.empty()) throw InputError("--scene FILE is required (except with --merge)");
     const Scene scene = loadScene(resolveScene(a.scene));
     std::vector<Scene> scenes = stateScenes(scene);
-    // States already run in parallel on --jobs threads: one thread inside each step, or they oversubscribe.
-    if (a.jobs > 1 && scenes.size() > 1)
+    // States (or branched holds) run in parallel on --jobs threads: one thread inside each step, or they
+    // oversubscribe.
+    if (a.jobs > 1 && (scenes.size() > 1 || branchesHolds(scene)))
         for (auto& s : scenes) applyOverride(s, "numerics.threads=1");
     for (const auto& s : scenes) Simulation check{Scene(s)};  // every state's input is valid before any runs
     if (!a.emit_jobs.empty()) {
@@ -302,7 +325,7 @@ std::function<int()> addSweepCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("sweep", "every drying state of a scene to steady state; figure 4 (A, D, P vs X)");
     cmd->add_option("--scene", a->scene, "a drying scene (water_potential_drying, contraction_drying, seed_states)");
     cmd->add_option("--out", a->out, "output directory: figure4.csv, fits.csv, figure4.png, states.png")->required();
-    cmd->add_option("--jobs", a->jobs, "states run in parallel (per-case scenes)")->capture_default_str()->check(CLI::Range(1, 64));
+    cmd->add_option("--jobs", a->jobs, "threads for the states (per-case scenes) or the branched holds (continuous scenes)")->capture_default_str()->check(CLI::Range(1, 64));
     cmd->add_option("--reference", a->references, "a CSV of your own measurements (columns as assets/reference)");
     cmd->add_option("--emit-jobs", a->emit_jobs, "write one `cellsim sweep-state` line per state here, run nothing");
     cmd->add_option("--merge", a->merge, "build the outputs from finished state runs (directories)")->expected(1, -1);
@@ -322,7 +345,7 @@ std::function<int()> addSweepStateCommand(CLI::App& app) {
             if (a->second >= scenes.size())
                 throw InputError("--state " + std::to_string(a->second) + ": the scene has " +
                                  std::to_string(scenes.size()) + " state run(s)");
-            runState(scenes[a->second], a->first.out);
+            runState(scenes[a->second], a->first.out, 1);
             std::printf("wrote %s/stages.csv\n", a->first.out.c_str());
             return 0;
         });

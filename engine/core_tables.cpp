@@ -62,6 +62,10 @@ const std::vector<ParamSpec>& steadySpecs() {
         realParam("potential_tolerance_Pa", "Pa", 1e3, 0.0, 1e8, "|Psi_c - Psi_e| when exchange is on (MODEL §6.3)"),
         realParam("kinetic_ratio", "1", 1e-6, 0.0, 1.0, "kinetic energy / wall elastic energy (MODEL §6.3)"),
         realParam("kinetic_floor_J", "J", 1e-15, 0.0, 1.0, "absolute kinetic energy bound for flaccid states (§6.3)"),
+        boolParam("branch_holds", false,
+                  "cellsim sweep of a continuous scene: the drying path goes on to the next stage once a state's "
+                  "|Psi_c - Psi_e| < potential_tolerance_Pa after its ramp, and a branch of the run holds the state "
+                  "to this steady test (engine/branched_sweep.hpp); cellsim run keeps one path"),
     };
     return s;
 }

@@ -69,6 +69,16 @@ void Protocol::endStage(bool steady) {
     stage_started_ = false;
 }
 
+bool Protocol::holding() const {
+    if (done() || !stage_started_) return false;
+    const double ramp_s = stages()[stage_].ramp_s;
+    return ramp_s <= 0 || sim_.world().time_s - stage_start_s_ >= ramp_s;
+}
+
+double Protocol::stageWallSeconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - stage_wall_start_).count();
+}
+
 void Protocol::serialize(StateArchive& ar) {
     std::uint64_t stage = stage_;
     ar.io(stage);

@@ -48,6 +48,12 @@ public:
     std::uint64_t sampleSteps() const { return sample_steps_; }
     void serialize(StateArchive& ar);  // stage, ramp origin, steady window, records (state files)
 
+    // The current stage has started and its ramp (if any) is complete: the steady test is running.
+    bool holding() const;
+    double stageWallSeconds() const;  // wall-clock time since the current stage began here [s]
+    // End the current stage now, recorded as not steady (a branch of the run holds it to its end instead).
+    void endStageNow() { endStage(false); }
+
 private:
     const std::vector<Stage>& stages() const { return sim_.scene().stages; }
     void beginStage();

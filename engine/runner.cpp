@@ -39,6 +39,17 @@ void Runner::load(const std::string& path) {
 
 void Runner::loadBytes(std::vector<std::uint8_t> bytes, const std::string& path) {
     loadStateBytes(std::move(bytes), path, sim_, protocol_, record_);
+    afterLoad(path);
+}
+
+std::vector<std::uint8_t> Runner::capture() { return captureState(sim_, protocol_, record_); }
+
+void Runner::loadCapture(std::vector<std::uint8_t> payload, const std::string& source) {
+    loadStatePayload(std::move(payload), source, sim_, protocol_, record_);
+    afterLoad(source);
+}
+
+void Runner::afterLoad(const std::string& path) {
     const StepBudget b = sim_.stepBudget();
     if (b.dt_s > b.limit_s && !allow_unstable_dt_)
         throw InputError(path + ": the saved time step " + std::to_string(b.dt_s) + " s exceeds the stability limit " +

@@ -42,8 +42,14 @@ public:
     void load(const std::string& path);
     void loadBytes(std::vector<std::uint8_t> bytes, const std::string& source);  // a state file's bytes
     void save(const std::string& path);
+    // The whole run as bytes (simulation, protocol, health record), and a run continued from such bytes: a
+    // copy that goes on exactly as the original would (same scene).
+    std::vector<std::uint8_t> capture();
+    void loadCapture(std::vector<std::uint8_t> payload, const std::string& source);
 
 private:
+    void afterLoad(const std::string& source);  // the step budget check and a fresh measurement
+
     Simulation sim_;
     Protocol protocol_;
     bool allow_unstable_dt_;

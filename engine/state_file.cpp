@@ -62,6 +62,11 @@ void loadStateBytes(std::vector<std::uint8_t> bytes, const std::string& path, Si
                          " bytes, header says " + std::to_string(size) + " (truncated or padded)");
     std::vector<std::uint8_t> payload(bytes.begin() + kHeader, bytes.end());
     if (fnv1a64(payload.data(), payload.size()) != sum) throw InputError(path + ": state file checksum mismatch");
+    loadStatePayload(std::move(payload), path, sim, protocol, health);
+}
+
+void loadStatePayload(std::vector<std::uint8_t> payload, const std::string& path, Simulation& sim,
+                      Protocol& protocol, HealthRecord& health) {
     StateArchive ar = StateArchive::reader(std::move(payload), path);
     sim.serialize(ar);
     protocol.serialize(ar);

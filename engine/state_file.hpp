@@ -23,5 +23,8 @@ void loadState(const std::string& path, Simulation& sim, Protocol& protocol, Hea
 // The same from the bytes of a state file (the fuzzer's entry point); `source` names it in messages.
 void loadStateBytes(std::vector<std::uint8_t> bytes, const std::string& source, Simulation& sim, Protocol& protocol,
                     HealthRecord& health);
+// A payload from captureState (no header): a copy of a run in the same process.
+void loadStatePayload(std::vector<std::uint8_t> payload, const std::string& source, Simulation& sim,
+                      Protocol& protocol, HealthRecord& health);
 
 }  // namespace cellsim

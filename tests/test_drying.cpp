@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <sys/wait.h>
 
+#include "engine/branched_sweep.hpp"
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
 #include "engine/sweep.hpp"
@@ -145,6 +147,90 @@ TEST_CASE("drying accelerators: wall mass x 2, c_d 3e4 and dt 0.75 of the limit 
     CHECK(fast.steps < plain.steps);
 }
 
+TEST_CASE("branched holds: the drying path leaving each state at water balance keeps the unbranched run's states") {
+    // water_potential_drying reduced to fresh, Psi_e = -0.15 MPa (turgid), -0.75 MPa (flaccid, X/X0 ~ 0.4) and
+    // -1.0 MPa, once as one unbranched path and once with branch_holds (engine/branched_sweep.hpp): the path
+    // leaves -0.15 and -0.75 MPa at the first sample after the ramp with |Psi_c - Psi_e| < 1 kPa, so -0.75 and
+    // -1.0 MPa start their ramps from a cell whose water balances but whose wall still settles.
+    auto reduced = [](bool branched) {
+        Scene scene = loadScene(std::string(CELLSIM_SCENE_DIR) + "/water_potential_drying.toml");
+        applyOverride(scene, std::string("steady_state.branch_holds=") + (branched ? "true" : "false"));
+        scene.stages = {scene.stages[0], scene.stages[1], scene.stages[5], scene.stages[6]};
+        return scene;
+    };
+    Runner plain_run(reduced(false));
+    while (plain_run.advance(RunTarget{-1, true})) {
+    }
+    REQUIRE_MESSAGE(plain_run.healthy(), plain_run.failure().message);
+    const std::vector<StageRecord>& plain = plain_run.protocol().records();
+    REQUIRE(plain.size() == 4);
+
+    const Scene scene = reduced(true);
+    REQUIRE(branchesHolds(scene));
+    std::mutex mutex;
+    std::vector<StageEnd> ends;
+    const BranchedRunResult two = runBranched(scene, 2, [&](const StageEnd& e) {
+        std::lock_guard<std::mutex> lock(mutex);
+        ends.push_back(e);
+    });
+    const BranchedRunResult one = runBranched(scene, 1, [](const StageEnd&) {});
+    REQUIRE(two.records.size() == 4);
+    REQUIRE(ends.size() == 4);
+    // Fresh and the last stage end on the path; the two states before a further one on branches.
+    for (const StageEnd& e : ends) CHECK(e.on_branch == (e.record.index == 1 || e.record.index == 2));
+    MESSAGE("steps: unbranched ", plain_run.sim().world().step, ", path ", two.path_steps, " + branches ",
+            two.branch_steps);
+    // Not asserted: that the path is shorter than the unbranched run. A flaccid hold ends when the wall's
+    // folds stop rearranging (bursts of kinetic energy, docs/performance.md), so a stage begun from another
+    // point of the path may take longer or shorter: here the path was 126 400 steps against 95 400.
+    CHECK(two.branch_steps > 0);
+
+    // Which thread ran what changes no bit: 1 and 2 threads give the same records.
+    for (std::size_t i = 0; i < 4; ++i) {
+        INFO(plain[i].label);
+        CHECK(one.records[i].end.step == two.records[i].end.step);
+        CHECK(one.records[i].end.mass_kg == two.records[i].end.mass_kg);
+        CHECK(one.records[i].end.area_m2 == two.records[i].end.area_m2);
+        CHECK(one.records[i].end.turgor_Pa == two.records[i].end.turgor_Pa);
+    }
+    // The captured end state is the recorded one: loaded into a run, it measures the record's mass and area.
+    for (const StageEnd& e : ends) {
+        Runner copy{Scene(scene)};
+        copy.loadCapture(e.state, "test capture");
+        CHECK(copy.last().mass_kg == e.record.end.mass_kg);
+        CHECK(copy.last().area_m2 == e.record.end.area_m2);
+    }
+    // Stage -0.15 MPa starts from the same fresh state in both runs and is held on a copy of the run: a copy
+    // goes on exactly as the original, so its state is the unbranched one to the bit.
+    CHECK(two.records[1].end.step == plain[1].end.step);
+    CHECK(two.records[1].end.mass_kg == plain[1].end.mass_kg);
+    CHECK(two.records[1].end.turgor_Pa == plain[1].end.turgor_Pa);
+
+    // The later states start from another point of the path: they agree within the steady states' own scatter.
+    // Bounds: X/X0, A/A0, P/P0 0.5 % (the accelerators' bound above); the flaccid turgor, a few kPa held by the
+    // folded wall's bending, within 1 % of the fresh turgor (3 kPa). Measured on the four drying sweeps
+    // (docs/performance.md): branched against unbranched up to 0.32 % in X/X0, 0.38 % in A/A0, 0.02 % in P/P0,
+    // 2.5 kPa in turgor; the unbranched run with c_d changed by one part in 10^6 moves the same states by up
+    // to 0.21 %, 0.42 %, 0.06 % and 1.7 kPa: round-off selects the fold pattern, and the states with it.
+    const Measurements& p0 = plain[0].end;
+    const Measurements& b0 = two.records[0].end;
+    for (std::size_t i = 1; i < 4; ++i) {
+        const Measurements& p = plain[i].end;
+        const Measurements& b = two.records[i].end;
+        INFO(plain[i].label);
+        CHECK(two.records[i].steady);
+        MESSAGE(plain[i].label, ": X/X0 ", (b.mass_kg / b0.mass_kg) / (p.mass_kg / p0.mass_kg) - 1, ", A/A0 ",
+                (b.area_m2 / b0.area_m2) / (p.area_m2 / p0.area_m2) - 1, ", P/P0 ",
+                (b.perimeter_m / b0.perimeter_m) / (p.perimeter_m / p0.perimeter_m) - 1, ", turgor ",
+                b.turgor_Pa - p.turgor_Pa, " Pa");
+        CHECK(b.mass_kg / b0.mass_kg == doctest::Approx(p.mass_kg / p0.mass_kg).epsilon(0.005));
+        CHECK(b.area_m2 / b0.area_m2 == doctest::Approx(p.area_m2 / p0.area_m2).epsilon(0.005));
+        CHECK(b.perimeter_m / b0.perimeter_m == doctest::Approx(p.perimeter_m / p0.perimeter_m).epsilon(0.005));
+        CHECK(std::abs(b.turgor_Pa - p.turgor_Pa) <= 0.01 * p0.turgor_Pa);
+        CHECK(two.records[i].shape.void_fraction <= 0.05);
+    }
+}
+
 TEST_CASE("fitLine recovers an exact line, and R2 of noisy data") {
     const LineFit exact = fitLine({0.2, 0.4, 0.6, 1.0}, {0.55, 0.65, 0.75, 0.95});
     CHECK(exact.slope == doctest::Approx(0.5));
@@ -178,5 +264,8 @@ TEST_CASE("cellsim sweep on a reduced 3-state scene writes figure4.csv, fits.csv
     const CsvTable fits = readCsv((out / "fits.csv").string());
     CHECK(fits.rows.size() >= 5);
     CHECK(fs::exists(out / "figure4.gp"));
+    // The scene branches its middle state's hold; every stage's end state is written all the same.
+    for (const char* f : {"stage_01.state", "stage_02.state", "stage_03.state", "stages.csv"})
+        CHECK_MESSAGE(fs::exists(out / "states" / "00" / f), f);
     fs::remove_all(out);
 }
