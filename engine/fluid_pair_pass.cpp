@@ -106,9 +106,17 @@ constexpr std::array<void (*)(const FluidPairs&, const Constants&, const Inputs&
 // higher slot get g = 0, so they add exactly +0. Returns the pairs within 2h.
 
 template <KernelType K, int Mask>
-std::size_t blockRange(const FluidPairBlocks& blocks, const KernelEvaluator& kernel, double support2_m2,
-                       const Constants& k, const Inputs& in, const Outputs& out, std::size_t s0, std::size_t s1) {
+std::size_t blockRange(const FluidPairBlocks& blocks, const KernelEvaluator& kernel_ref, double support2_m2,
+                       const Constants& k_ref, const Inputs& in_ref, const Outputs& out_ref, std::size_t s0,
+                       std::size_t s1) {
     constexpr bool C = Mask & 1, P = Mask & 2, V = Mask & 4;
+    // Local copies: a store through out.* could alias a double behind a reference, so the compiler would reload
+    // every pointer and constant at each block (measured: ~20 of ~90 instructions per block); these stay in
+    // registers.
+    const KernelEvaluator kernel = kernel_ref;
+    const Constants k = k_ref;
+    const Inputs in = in_ref;
+    const Outputs out = out_ref;
     constexpr std::size_t W = FluidPairBlocks::kWidth;
     const std::uint32_t* start = blocks.entry_start.data();
     const std::uint32_t* block = blocks.entry_block.data();
