@@ -3,6 +3,7 @@
 // sweep from the command line.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -228,6 +229,41 @@ TEST_CASE("branched holds: the drying path leaving each state at water balance k
         CHECK(b.perimeter_m / b0.perimeter_m == doctest::Approx(p.perimeter_m / p0.perimeter_m).epsilon(0.005));
         CHECK(std::abs(b.turgor_Pa - p.turgor_Pa) <= 0.01 * p0.turgor_Pa);
         CHECK(two.records[i].shape.void_fraction <= 0.05);
+    }
+}
+
+TEST_CASE("branched holds on worker threads: 1 and 2 jobs give the same records (small cell, also under TSan)") {
+    // A cell of 100 particles, four stages of 20 us (5 us ramps), branching at the first sample after each ramp
+    // (potential tolerance 1 MPa): short enough for ThreadSanitizer (.ci/run), where the path, a worker and the
+    // callback run at once. The stages end at their time limit; what is compared is that the thread count
+    // changes nothing.
+    Scene scene = loadScene(std::string(CELLSIM_SCENE_DIR) + "/water_potential_drying.toml");
+    for (const char* o : {"geometry.fluid_particles=100", "steady_state.potential_tolerance_Pa=1e6",
+                          "steady_state.branch_holds=true", "numerics.threads=1"})
+        applyOverride(scene, o);
+    scene.stages = {scene.stages[0], scene.stages[1], scene.stages[5], scene.stages[6]};
+    for (std::size_t i = 0; i < scene.stages.size(); ++i) {
+        scene.stages[i].duration_s = 20e-6;
+        if (i > 0) scene.stages[i].ramp_s = 5e-6;
+    }
+    std::mutex mutex;
+    std::vector<std::size_t> on_branch;
+    const BranchedRunResult two = runBranched(scene, 2, [&](const StageEnd& e) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (e.on_branch) on_branch.push_back(e.record.index);
+    });
+    const BranchedRunResult one = runBranched(scene, 1, [](const StageEnd&) {});
+    std::sort(on_branch.begin(), on_branch.end());
+    CHECK(on_branch == std::vector<std::size_t>{1, 2});
+    REQUIRE(one.records.size() == 4);
+    REQUIRE(two.records.size() == 4);
+    CHECK(one.path_steps == two.path_steps);
+    CHECK(one.branch_steps == two.branch_steps);
+    for (std::size_t i = 0; i < 4; ++i) {
+        CHECK(one.records[i].end.step == two.records[i].end.step);
+        CHECK(one.records[i].end.mass_kg == two.records[i].end.mass_kg);
+        CHECK(one.records[i].end.area_m2 == two.records[i].end.area_m2);
+        CHECK(one.records[i].end.kinetic_J == two.records[i].end.kinetic_J);
     }
 }
 
