@@ -52,6 +52,8 @@ std::string stateDir(const fs::path& out, std::size_t j) {
     return (out / "states" / name).string();
 }
 
+std::string lastGoodFile(const std::string& dir) { return (fs::path(dir) / "last_good.state").string(); }
+
 std::string stageFile(const std::string& dir, std::size_t stage) {
     char name[48];  // "stage_" + up to 20 digits + ".state": never truncated
     std::snprintf(name, sizeof name, "stage_%02zu.state", stage + 1);
@@ -61,12 +63,20 @@ std::string stageFile(const std::string& dir, std::size_t stage) {
 // A continuous scene with branched holds (engine/branched_sweep.hpp): the same files as an unbranched run.
 void runBranchedState(const Scene& scene, const std::string& dir, int jobs) {
     std::mutex mutex;
-    const BranchedRunResult r = runBranched(scene, jobs, [&](const StageEnd& end) {
-        writeStateFile(stageFile(dir, end.record.index), end.state);
-        std::lock_guard<std::mutex> lock(mutex);
-        std::fprintf(stderr, "  stage %zu/%zu done%s: %s\n", end.record.index + 1, scene.stages.size(),
-                     end.on_branch ? " (its branch)" : "", end.record.label.c_str());
-    });
+    BranchedRunResult r;
+    try {
+        r = runBranched(scene, jobs, [&](const StageEnd& end) {
+            writeStateFile(stageFile(dir, end.record.index), end.state);
+            std::lock_guard<std::mutex> lock(mutex);
+            std::fprintf(stderr, "  stage %zu/%zu done%s: %s\n", end.record.index + 1, scene.stages.size(),
+                         end.on_branch ? " (its branch)" : "", end.record.label.c_str());
+        });
+    } catch (const BranchedRunFailure& e) {
+        if (e.last_good.empty()) throw std::runtime_error(dir + ": " + e.what());
+        const std::string state = lastGoodFile(dir);
+        writeStateFile(state, e.last_good);
+        throw std::runtime_error(dir + ": " + e.what() + "; last good state saved to " + state);
+    }
     writeFileAtomic((fs::path(dir) / "stages.csv").string(), stagesCsv(r.records, r.height_m));
     std::fprintf(stderr, "  %llu steps: %llu on the drying path, %llu on the branches\n",
                  static_cast<unsigned long long>(r.path_steps + r.branch_steps),
@@ -86,7 +96,11 @@ void runState(const Scene& scene, const std::string& dir, int jobs) {
     }
     writeFileAtomic((fs::path(dir) / "stages.csv").string(),
                     stagesCsv(runner.protocol().records(), runner.sim().world().height_m));
-    if (!runner.healthy()) throw std::runtime_error(dir + ": " + runner.failure().message);
+    if (!runner.healthy()) {
+        writeStateFile(lastGoodFile(dir), runner.lastGoodState());
+        throw std::runtime_error(dir + ": " + runner.failure().message + "; last good state saved to " +
+                                 lastGoodFile(dir));
+    }
 }
 
 std::vector<Scene> stateScenes(const Scene& scene) {

@@ -4,7 +4,6 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
-#include <stdexcept>
 #include <thread>
 
 #include "engine/runner.hpp"
@@ -41,7 +40,14 @@ BranchedRunResult runBranched(const Scene& scene, int jobs, const std::function<
     std::condition_variable wake;
     std::deque<Branch> queue;
     bool path_done = false;
-    std::string error;
+    std::string error;                    // the first failure, and the last good state of its run
+    std::vector<std::uint8_t> error_state;
+    auto fail = [&](const std::string& message, const std::vector<std::uint8_t>& last_good) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error.empty()) return;
+        error = message;
+        error_state = last_good;
+    };
 
     auto holdBranch = [&](Branch b) {
         Runner run{Scene(scene)};
@@ -49,8 +55,8 @@ BranchedRunResult runBranched(const Scene& scene, int jobs, const std::function<
         run.loadCapture(std::move(b.state), "the branch of stage '" + label + "'");
         while (run.protocol().records().size() <= b.stage) {
             const bool more = run.advance(RunTarget{-1, true});
-            if (!run.healthy())
-                throw std::runtime_error("stage '" + label + "' (its hold): " + run.failure().message);
+            if (!run.healthy()) return fail("stage '" + label + "' (its hold): " + run.failure().message,
+                                            run.lastGoodState());
             if (!more && run.protocol().records().size() <= b.stage)
                 throw std::logic_error("stage '" + label + "': the branch ended before its stage did");
         }
@@ -76,8 +82,7 @@ BranchedRunResult runBranched(const Scene& scene, int jobs, const std::function<
             try {
                 holdBranch(std::move(b));
             } catch (const std::exception& e) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (error.empty()) error = e.what();
+                fail(e.what(), {});
             }
         }
     };
@@ -93,8 +98,10 @@ BranchedRunResult runBranched(const Scene& scene, int jobs, const std::function<
             more = path.advance(RunTarget{-1, true});
             if (!path.healthy()) {
                 const std::size_t k = path.protocol().stageIndex();
-                throw std::runtime_error("stage '" + (k < scene.stages.size() ? scene.stages[k].label : "end") +
-                                         "': " + path.failure().message);
+                fail("stage '" + (k < scene.stages.size() ? scene.stages[k].label : "end") +
+                         "': " + path.failure().message,
+                     path.lastGoodState());
+                break;
             }
             Protocol& protocol = path.protocol();
             for (; handled < protocol.records().size(); ++handled) {
@@ -120,8 +127,7 @@ BranchedRunResult runBranched(const Scene& scene, int jobs, const std::function<
         }
         result.path_steps = path.sim().world().step;
     } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (error.empty()) error = e.what();
+        fail(e.what(), {});
     }
     {
         std::lock_guard<std::mutex> lock(mutex);
@@ -130,7 +136,7 @@ BranchedRunResult runBranched(const Scene& scene, int jobs, const std::function<
     wake.notify_all();
     worker();  // the path's thread holds branches too once the path has ended
     for (auto& t : threads) t.join();
-    if (!error.empty()) throw std::runtime_error(error);
+    if (!error.empty()) throw BranchedRunFailure(error, std::move(error_state));
     return result;
 }
 

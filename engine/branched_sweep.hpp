@@ -13,6 +13,8 @@
 // tests/test_drying.cpp the proof against the unbranched run.
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "engine/protocol.hpp"
@@ -34,12 +36,20 @@ struct BranchedRunResult {
     double height_m = 0;               // the cell's out-of-plane height (for stages.csv)
 };
 
+// The path or a branch failed a health check: the message names the stage, `last_good` is that run's last
+// good state (Runner::lastGoodState; writeStateFile turns it into a state file).
+struct BranchedRunFailure : std::runtime_error {
+    BranchedRunFailure(const std::string& message, std::vector<std::uint8_t> state)
+        : std::runtime_error(message), last_good(std::move(state)) {}
+    std::vector<std::uint8_t> last_good;
+};
+
 // The scene asks for branched holds (steady_state.branch_holds).
 bool branchesHolds(const Scene& scene);
 
 // Runs the scene's protocol to its end, branching as described above. `on_end` is called once per stage as it
-// ends, from whichever thread ended it (serialise inside it as needed). Throws std::runtime_error naming the
-// stage when the path or a branch fails a health check.
+// ends, from whichever thread ended it (serialise inside it as needed). Throws BranchedRunFailure when the
+// path or a branch fails a health check (the first failure; the other runs stop at their next stage end).
 BranchedRunResult runBranched(const Scene& scene, int jobs, const std::function<void(const StageEnd&)>& on_end);
 
 }  // namespace cellsim

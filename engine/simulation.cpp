@@ -41,6 +41,9 @@ Simulation::Simulation(Scene scene, SimulationOptions options)
     : scene_(std::move(scene)), options_(options),
       neighbours_(0.0) {
     world_ = buildWorld(scene_);
+    // The virtual beads of the initial wall (each step recomputes them): the state before the first step is then
+    // complete, so a last good state captured there loads like any other.
+    updateVirtualBeads(world_);
     neighbours_ = NeighbourSearch(scene_.table("numerics").real("neighbour_skin_ratio") * world_.smoothing_length_m);
     // Construct only the listed effects, in registry order (= execution order within a phase).
     for (const EffectInfo& info : effectRegistry()) {

@@ -267,6 +267,29 @@ TEST_CASE("branched holds on worker threads: 1 and 2 jobs give the same records 
     }
 }
 
+TEST_CASE("branched holds: a run that fails a health check stops naming its stage, with its last good state") {
+    // The small cell of the test above with a Mach limit of 0.01 (1.4 m/s): the fresh cell's inflation moves
+    // faster than that within microseconds, so the path fails in its first stage.
+    Scene scene = loadScene(std::string(CELLSIM_SCENE_DIR) + "/water_potential_drying.toml");
+    for (const char* o : {"geometry.fluid_particles=100", "steady_state.branch_holds=true", "health.max_mach=0.01"})
+        applyOverride(scene, o);
+    scene.stages.resize(2);
+    bool threw = false;
+    try {
+        runBranched(scene, 2, [](const StageEnd&) {});
+    } catch (const BranchedRunFailure& e) {
+        threw = true;
+        INFO(std::string(e.what()));
+        CHECK(std::string(e.what()).find("stage 'fresh'") != std::string::npos);
+        CHECK(std::string(e.what()).find("health check 'speed' failed") != std::string::npos);
+        REQUIRE_FALSE(e.last_good.empty());
+        Runner resumed{Scene(scene)};
+        resumed.loadCapture(e.last_good, "last good state");  // a real state of that run: it loads
+        CHECK(resumed.healthy());
+    }
+    CHECK(threw);
+}
+
 TEST_CASE("fitLine recovers an exact line, and R2 of noisy data") {
     const LineFit exact = fitLine({0.2, 0.4, 0.6, 1.0}, {0.55, 0.65, 0.75, 0.95});
     CHECK(exact.slope == doctest::Approx(0.5));

@@ -63,6 +63,25 @@ TEST_CASE("save at t1 (between two samples), load, continue to t2 == one run to 
     fs::remove(file);
 }
 
+TEST_CASE("the state before the first step loads, and a copy of a run in memory goes on bit for bit") {
+    // A run that fails its first health check keeps the state captured at its start as its last good state;
+    // before the initial virtual beads were set at construction that state was refused on loading ("virtual
+    // bead arrays of different lengths").
+    Runner start(freshScene());
+    Runner from_start(freshScene());
+    from_start.loadCapture(start.lastGoodState(), "the state at t = 0");
+    CHECK(from_start.sim().stateHash() == start.sim().stateHash());
+    // Runner::capture / loadCapture (the sweep's branched holds): the copy continues exactly as the original.
+    Runner original(freshScene());
+    runTo(original, 20.0025e-6);
+    Runner copy(freshScene());
+    copy.loadCapture(original.capture(), "a capture");
+    runTo(original, 40e-6);
+    runTo(copy, 40e-6);
+    CHECK(copy.sim().world().step == original.sim().world().step);
+    CHECK(copy.sim().stateHash() == original.sim().stateHash());
+}
+
 TEST_CASE("damaged or foreign state files are refused with a message naming the file") {
     const fs::path file = cellsim::test::scratchPath("cellsim_state_damaged.state");
     Runner r(freshScene());
