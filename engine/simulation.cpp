@@ -108,22 +108,32 @@ StepBudget Simulation::stepBudget() const {
 }
 
 void Simulation::step() {
+    // The phase and effect timings (the bench's profile, the app's) sample one step in kTimingStride, scaled up:
+    // a clock read costs ~26 ns here and timing every effect of every step took ~1 us of a 31 us step at
+    // N_f = 500 (docs/performance.md). Timing never touches the physics.
+    constexpr std::uint64_t kTimingStride = 16;
+    const bool timed = world_.step % kTimingStride == 0;
+    const double weight = static_cast<double>(kTimingStride);
+    auto start = [&] { return timed ? Clock::now() : Clock::time_point{}; };
+    auto add = [&](double& total, Clock::time_point t0) {
+        if (timed) total += weight * secondsSince(t0);
+    };
     auto runPhase = [&](Phase p) {
-        const auto t0 = Clock::now();
+        const auto t0 = start();
         for (std::size_t idx : phase_lists_[static_cast<std::size_t>(p)]) {
-            const auto te = Clock::now();
+            const auto te = start();
             effects_[idx]->run(p, world_);
             effect_stats_[idx].calls++;
-            effect_stats_[idx].seconds += secondsSince(te);
+            add(effect_stats_[idx].seconds, te);
         }
-        phase_seconds_[static_cast<std::size_t>(p)] += secondsSince(t0);
+        add(phase_seconds_[static_cast<std::size_t>(p)], t0);
     };
 
     runPhase(Phase::Predict);
     {
-        const auto t0 = Clock::now();
+        const auto t0 = start();
         neighbours_.update(world_);
-        phase_seconds_[static_cast<std::size_t>(Phase::Neighbours)] += secondsSince(t0);
+        add(phase_seconds_[static_cast<std::size_t>(Phase::Neighbours)], t0);
     }
     auto& f = world_.fluid;
     // Split like every per-particle loop, so each half of the arrays stays in its thread's cache.
@@ -140,11 +150,10 @@ void Simulation::step() {
     if (world_.pair_terms.fused) {
         // The fluid pair sums of continuity, pressure and viscosity in one loop (engine/fluid_pair_pass.hpp),
         // after the density phase has set the per-particle pressure terms; counted as forces.
-        const auto t0 = Clock::now();
+        const auto t0 = start();
         pair_pass_.run(world_, pool_.get());
-        const double s = secondsSince(t0);
-        pair_pass_seconds_ += s;
-        phase_seconds_[static_cast<std::size_t>(Phase::Forces)] += s;
+        add(pair_pass_seconds_, t0);
+        add(phase_seconds_[static_cast<std::size_t>(Phase::Forces)], t0);
     }
     runPhase(Phase::Forces);
     // Reactions collected on the massless virtual beads go 1/2-1/2 to their end beads (MODEL §1.3).
