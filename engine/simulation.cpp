@@ -115,9 +115,8 @@ void Simulation::step() {
     const bool timed = world_.step % kTimingStride == 0;
     const double weight = static_cast<double>(kTimingStride);
     auto start = [&] { return timed ? Clock::now() : Clock::time_point{}; };
-    auto add = [&](double& total, Clock::time_point t0) {
-        if (timed) total += weight * secondsSince(t0);
-    };
+    auto elapsed = [&](Clock::time_point t0) { return timed ? weight * secondsSince(t0) : 0.0; };
+    auto add = [&](double& total, Clock::time_point t0) { total += elapsed(t0); };
     auto runPhase = [&](Phase p) {
         const auto t0 = start();
         for (std::size_t idx : phase_lists_[static_cast<std::size_t>(p)]) {
@@ -152,8 +151,9 @@ void Simulation::step() {
         // after the density phase has set the per-particle pressure terms; counted as forces.
         const auto t0 = start();
         pair_pass_.run(world_, pool_.get());
-        add(pair_pass_seconds_, t0);
-        add(phase_seconds_[static_cast<std::size_t>(Phase::Forces)], t0);
+        const double s = elapsed(t0);  // one clock read for both sums
+        pair_pass_seconds_ += s;
+        phase_seconds_[static_cast<std::size_t>(Phase::Forces)] += s;
     }
     runPhase(Phase::Forces);
     // Reactions collected on the massless virtual beads go 1/2-1/2 to their end beads (MODEL §1.3).
