@@ -10,6 +10,39 @@
 namespace cellsim::effects {
 namespace {
 
+// The fluid's loops over [a0, a1), on raw arrays that cannot overlap (__restrict): in a lambda over the
+// FluidState vectors GCC reloads every array pointer after each store and vectorises neither loop (12 arrays
+// are more than its runtime alias checks cover); as functions on restrict pointers both vectorise, element by
+// element, so the bits are the same (integrate 22 -> 6.5 us at N_f = 8000, docs/performance.md).
+void predictFluid(std::size_t a0, std::size_t a1, double half, const double* __restrict vx,
+                  const double* __restrict vy, const double* __restrict rho, const double* __restrict ax_prev,
+                  const double* __restrict ay_prev, const double* __restrict drho_prev, double* __restrict vx_pred,
+                  double* __restrict vy_pred, double* __restrict rho_pred) {
+    for (std::size_t a = a0; a < a1; ++a) {
+        vx_pred[a] = vx[a] + half * ax_prev[a];
+        vy_pred[a] = vy[a] + half * ay_prev[a];
+        rho_pred[a] = rho[a] + half * drho_prev[a];
+    }
+}
+
+void integrateFluid(std::size_t a0, std::size_t a1, double dt, double kick, const double* __restrict fx,
+                    const double* __restrict fy, const double* __restrict drho, const double* __restrict mass,
+                    double* __restrict vx, double* __restrict vy, double* __restrict rho, double* __restrict x,
+                    double* __restrict y, double* __restrict ax_prev, double* __restrict ay_prev,
+                    double* __restrict drho_prev) {
+    for (std::size_t a = a0; a < a1; ++a) {
+        const double ax = fx[a] / mass[a], ay = fy[a] / mass[a];
+        vx[a] += kick * ax;
+        vy[a] += kick * ay;
+        rho[a] += kick * drho[a];
+        x[a] += dt * vx[a];
+        y[a] += dt * vy[a];
+        ax_prev[a] = ax;
+        ay_prev[a] = ay;
+        drho_prev[a] = drho[a];
+    }
+}
+
 class Leapfrog final : public Effect {
 public:
     using Effect::Effect;
@@ -24,11 +57,8 @@ private:
         const double half = world.first_step ? 0.0 : 0.5 * world.dt_prev_s;
         auto& f = world.fluid;
         WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
-            for (std::size_t a = a0; a < a1; ++a) {
-                f.vx_pred[a] = f.vx[a] + half * f.ax_prev[a];
-                f.vy_pred[a] = f.vy[a] + half * f.ay_prev[a];
-                f.rho_pred[a] = f.rho[a] + half * f.drho_prev[a];
-            }
+            predictFluid(a0, a1, half, f.vx.data(), f.vy.data(), f.rho.data(), f.ax_prev.data(), f.ay_prev.data(),
+                         f.drho_prev.data(), f.vx_pred.data(), f.vy_pred.data(), f.rho_pred.data());
         });
         auto& w = world.wall;
         for (std::size_t k = 0; k < w.size(); ++k) {
@@ -41,17 +71,9 @@ private:
         const double kick = world.first_step ? 0.5 * dt : 0.5 * (world.dt_prev_s + dt);
         auto& f = world.fluid;
         WorkerPool::forRanges(world.pool, f.size(), [&](std::size_t a0, std::size_t a1) {
-            for (std::size_t a = a0; a < a1; ++a) {
-                const double ax = f.fx[a] / f.mass[a], ay = f.fy[a] / f.mass[a];
-                f.vx[a] += kick * ax;
-                f.vy[a] += kick * ay;
-                f.rho[a] += kick * f.drho[a];
-                f.x[a] += dt * f.vx[a];
-                f.y[a] += dt * f.vy[a];
-                f.ax_prev[a] = ax;
-                f.ay_prev[a] = ay;
-                f.drho_prev[a] = f.drho[a];
-            }
+            integrateFluid(a0, a1, dt, kick, f.fx.data(), f.fy.data(), f.drho.data(), f.mass.data(), f.vx.data(),
+                           f.vy.data(), f.rho.data(), f.x.data(), f.y.data(), f.ax_prev.data(), f.ay_prev.data(),
+                           f.drho_prev.data());
         });
         auto& w = world.wall;
         if (w.fixed) return;
