@@ -16,8 +16,8 @@ namespace cellsim {
 class WorkerPool;
 
 // Lanes the slots are cut into: each lane sums into its own accumulators, reduced in lane order, so the
-// result is the same for 1 or 2 threads bit for bit. Two lanes for the two cores this runs on; the cost of a
-// lane on one thread is one extra pass over 3 N accumulators (about 1 % of a step at N_f = 500).
+// result is the same for 1 or 2 threads bit for bit. Two lanes for the two cores this runs on; on one thread
+// the second lane costs only the slots where the first lane's partners reach into it.
 constexpr int kPairLanes = 2;
 
 // Sums the registered terms of world.pair_terms over the stored active pairs (world.fluid_pairs.i/j/dx/...).
@@ -32,7 +32,9 @@ public:
 private:
     std::size_t active_ = 0;
     std::vector<double> packed_;    // inputs in slot order: x, y, vx, vy, m, rho, mp, each one per slot, reused
-    std::vector<double> lane_acc_;  // per lane: drho, fx, fy, each one per slot, reused
+    // Per lane: drho, fx, fy, one per slot, reused: the first lane's for slots [0, first_lane_end), the
+    // second's from the block holding half_slot to the end.
+    std::vector<double> first_acc_, second_acc_;
 };
 
 }  // namespace cellsim

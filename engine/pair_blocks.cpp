@@ -16,6 +16,7 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
                              double band_height_m, WorkerPool* pool, FluidPairBlocks& out) {
     const std::size_t n = x_m.size();
     out.half_slot = 0;
+    out.first_lane_end = 0;
     if (n == 0) {
         out.slot_particle.clear();
         out.particle_slot.clear();
@@ -100,6 +101,12 @@ void PairBlockBuilder::build(const std::vector<double>& x_m, const std::vector<d
             out.entry_start[s] += static_cast<std::uint32_t>(offset);
     };
     WorkerPool::forHalves(pool, n, join);
+    // A slot's blocks are listed in ascending order, so its last entry is the highest it reaches.
+    std::size_t reach = 0;
+    for (std::size_t s = 0; s < out.half_slot; ++s)
+        if (out.entry_start[s + 1] > out.entry_start[s])
+            reach = std::max(reach, (static_cast<std::size_t>(out.entry_block[out.entry_start[s + 1] - 1]) + 1) * W);
+    out.first_lane_end = std::max(reach, out.half_slot);
 }
 
 void PairBlockBuilder::searchSlots(std::size_t s0, std::size_t s1, double cutoff_m, FluidPairBlocks& out,

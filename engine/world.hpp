@@ -76,6 +76,9 @@ struct FluidPairBlocks {
     // number at least N_f/2, so the lanes split the particles as the per-particle loops split their indices
     // (the lattice is numbered row by row, as the bands run) and each thread mostly works on its own half.
     std::size_t half_slot = 0;
+    // One past the highest slot the first lane's sums reach (its own slots and its partners' blocks), at least
+    // half_slot: the second lane's particles that the first lane adds to lie in [half_slot, first_lane_end).
+    std::size_t first_lane_end = 0;
 };
 
 // Fluid particle to wall centre pairs; centre c < N_w is wall bead c, c >= N_w is virtual bead c - N_w.

@@ -172,7 +172,7 @@ TEST_CASE("fluid pair blocks: every particle in one slot, blocks of near particl
     CHECK(widest < 4.0 * w.smoothing_length_m);
 }
 
-TEST_CASE("pair blocks found from the bands: every pair within the cutoff, no block without one, the halves") {
+TEST_CASE("pair blocks found from the bands: every pair within the cutoff, no block without one, the halves, the first lane's reach") {
     std::vector<double> mp;
     const World w = jitteredDisc(KernelType::Quartic, 11, mp);
     const auto& f = w.fluid;
@@ -219,5 +219,14 @@ TEST_CASE("pair blocks found from the bands: every pair within the cutoff, no bl
             if (b.particle_slot[a] < b.half_slot) ++below;
         }
         CHECK(below == f.size() / 2);
+        // first_lane_end: one past the highest slot the first lane's blocks reach, found here from every pair.
+        std::size_t reach = b.half_slot;
+        for (std::size_t p = 0; p < f.size(); ++p)
+            for (std::size_t q = 0; q < f.size(); ++q)
+                if (b.particle_slot[p] < b.half_slot && b.particle_slot[q] > b.particle_slot[p] &&
+                    std::hypot(f.x[p] - f.x[q], f.y[p] - f.y[q]) < cutoff_m)
+                    reach = std::max(reach, (b.particle_slot[q] / W + 1) * W);
+        CHECK(b.first_lane_end == reach);
+        CHECK(b.first_lane_end > b.half_slot);  // pairs cross the middle of a disc
     }
 }
