@@ -33,6 +33,7 @@ void NeighbourSearch::serialize(StateArchive& ar, World& world) {
     ar.io(skin_m_);
     for (auto* v : {&fluid_x0_, &fluid_y0_, &wall_x0_, &wall_y0_}) ar.io(*v);
     if (ar.saving()) return;
+    near_pairs_stale_ = true;  // the loaded contact pairs
     // The blocks are rebuilt from what was read: refuse what the build could never have saved.
     if (!valid_ || !world.request.fluid_blocks || fluid_x0_.size() != world.fluid.size()) return;
     if (!(std::isfinite(built_h_m_) && built_h_m_ > 0) || fluid_y0_.size() != fluid_x0_.size())
@@ -113,6 +114,7 @@ void checkIndexable(const World& world) {
 void NeighbourSearch::rebuild(World& world) {
     checkIndexable(world);
     ++rebuilds_;
+    near_pairs_stale_ = true;
     valid_ = true;
     built_h_m_ = world.smoothing_length_m;
     const auto& f = world.fluid;
@@ -325,29 +327,43 @@ void NeighbourSearch::refreshFluidPairs(World& world) const {
                                           : refreshPairsFor<false>(world.kernel, world.fluid, p, h);
 }
 
-void NeighbourSearch::refreshNearWall(World& world) const {
+void NeighbourSearch::refreshNearWall(World& world) {
     auto& f = world.fluid;
     f.near_wall.resize(f.size());
     const double lim = 2.0 * world.smoothing_length_m;
     const double lim2 = lim * lim;
     const std::size_t nw = world.wall.size();
     const auto& p = world.contact_pairs;
-    auto flag = [&](std::uint32_t first, std::uint32_t last) {  // the particles first .. last - 1
-        std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
-        for (std::size_t q = 0; q < p.fluid.size(); ++q) {
-            const std::uint32_t a = p.fluid[q], c = p.centre[q];
-            if (a < first || a >= last || f.near_wall[a]) continue;  // not ours, or flagged by a nearer centre
-            const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
-            const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
-            const double dx = f.x[a] - cx, dy = f.y[a] - cy;
-            if (dx * dx + dy * dy < lim2) f.near_wall[a] = 1;
-        }
+    // Flags a particle when a centre lies within 2h (a flag does not depend on the order the pairs are visited
+    // in); a particle already flagged by a nearer centre is skipped.
+    auto flag = [&](std::uint32_t a, std::uint32_t c) {
+        if (f.near_wall[a]) return;
+        const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
+        const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
+        const double dx = f.x[a] - cx, dy = f.y[a] - cy;
+        if (dx * dx + dy * dy < lim2) f.near_wall[a] = 1;
     };
-    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves); on one thread one pass
-    // (a flag does not depend on the order the pairs are visited in).
     const std::uint32_t n = static_cast<std::uint32_t>(f.size());
-    if (!world.pool || world.pool->threads() == 1 || n < WorkerPool::kMinSplit) return flag(0, n);
-    WorkerPool::forHalves(world.pool, n, [&](int half) { half == 0 ? flag(0, n / 2) : flag(n / 2, n); });
+    if (!world.pool || world.pool->threads() == 1 || n < WorkerPool::kMinSplit) {  // one pass over the list
+        std::fill(f.near_wall.begin(), f.near_wall.end(), std::uint8_t{0});
+        for (std::size_t q = 0; q < p.fluid.size(); ++q) flag(p.fluid[q], p.centre[q]);
+        return;
+    }
+    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves), from that half's pairs,
+    // which the same thread takes from the list after a rebuild.
+    const bool stale = near_pairs_stale_;
+    near_pairs_stale_ = false;
+    WorkerPool::forHalves(world.pool, n, [&](int half) {
+        const std::uint32_t first = half == 0 ? 0 : n / 2, last = half == 0 ? n / 2 : n;
+        std::vector<NearPair>& mine = near_pairs_[half];
+        if (stale) {
+            mine.clear();
+            for (std::size_t q = 0; q < p.fluid.size(); ++q)
+                if (p.fluid[q] >= first && p.fluid[q] < last) mine.push_back({p.fluid[q], p.centre[q]});
+        }
+        std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
+        for (const NearPair& q : mine) flag(q.fluid, q.centre);
+    });
 }
 
 }  // namespace cellsim

@@ -43,7 +43,7 @@ private:
     void buildWallPairs(World& world, double cutoff_m);
     void buildFluidBlocks(World& world);
     void refreshFluidPairs(World& world) const;
-    void refreshNearWall(World& world) const;
+    void refreshNearWall(World& world);
 
     double skin_m_;
     bool valid_ = false;
@@ -57,6 +57,14 @@ private:
     std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
     std::vector<std::uint32_t> near_only_fluid_, near_only_centre_;  // contact pairs beyond the force cutoff
     PairBlockBuilder block_builder_;
+    // The contact pairs (fluid particle, centre) of each half of the fluid, so that each thread flags its half
+    // from its own pairs instead of every thread reading the whole list; taken from the list after each
+    // rebuild or load.
+    struct NearPair {
+        std::uint32_t fluid, centre;
+    };
+    std::vector<NearPair> near_pairs_[2];
+    bool near_pairs_stale_ = true;
 };
 
 // Recomputes virtual bead positions and velocities (midpoints of the segments, MODEL §1.3) from v*.
