@@ -10,16 +10,23 @@ namespace {
 constexpr int kSpinPolls = 20000;
 
 // Polls the caller waits, after its own lane, for a worker to take the lane meant for it before running it
-// itself (about 10 us here: 252 pauses of 19 ns and 4 yields of 1.2 us). A lane that always goes to the
+// itself (about 10 us here: pauses of 19 ns). A lane that always goes to the
 // same thread keeps its particles' cache lines on that core from one loop to the next; when the caller took
 // whichever lane it reached first, the halves of the arrays changed cores between loops and two threads ran
 // slower than one at N_f = 8000 (docs/performance.md, fourth round).
-constexpr int kStealPolls = 256;
+constexpr int kStealPolls = 512;
 
-// One poll of a spin: a pause, and every 64th poll a yield, so that on a busy machine a spinning thread hands
-// its core to whatever else is runnable there (often the caller itself) instead of taking it from it.
+// Polls that only pause before the spin starts yielding (~40 us): longer than any serial gap inside a step
+// (the longest, the wall's forces, ~6 us at N_f = 8000). A yield is a system call, ~1.2 us on this VM, and
+// slowed the thread on the other core too: a region of seven streamed arrays took 7.2 us with a yield every
+// 64 polls from the start and 6.0 us with this many pure polls first (docs/performance.md, sixth round).
+constexpr int kPurePolls = 2048;
+
+// One poll of a spin: a pause, and past kPurePolls every 64th poll a yield, so that on a busy machine a
+// spinning thread hands its core to whatever else is runnable there (often the caller itself) instead of
+// taking it from it.
 inline void relax(int polls) {
-    if ((polls & 63) == 63) {
+    if (polls >= kPurePolls && (polls & 63) == 63) {
         std::this_thread::yield();
         return;
     }
@@ -39,7 +46,7 @@ WorkerPool::WorkerPool(int threads) {
 
 WorkerPool::~WorkerPool() {
     stop_.store(true, std::memory_order_relaxed);
-    claim_.fetch_add(std::uint64_t{1} << 32, std::memory_order_release);
+    claim_.fetch_add(std::uint64_t{1} << 32, std::memory_order_seq_cst);
     claim_.notify_all();
     for (auto& t : workers_) t.join();
 }
@@ -53,7 +60,9 @@ bool WorkerPool::claimAndRun(std::uint32_t generation, bool worker) {
     // The lane is ours and its run() cannot finish before we report it, so fn_ and ctx_ are that run's.
     fn_(ctx_, static_cast<int>(laneOf(c)));
     if (worker) worker_lanes_.fetch_add(1, std::memory_order_relaxed);
-    if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<int>(lanesOf(c))) done_.notify_one();
+    if (done_.fetch_add(1, std::memory_order_seq_cst) + 1 == static_cast<int>(lanesOf(c)) &&
+        caller_sleeping_.load(std::memory_order_seq_cst))
+        done_.notify_one();
     return true;
 }
 
@@ -69,8 +78,10 @@ void WorkerPool::runRaw(int lanes, LaneFn fn, void* ctx) {
     // Publishes fn_, ctx_ and done_ = 0 with the new generation and lane count. Lane 0 is the caller's own,
     // so the workers' claims start at lane 1.
     claim_.store((static_cast<std::uint64_t>(generation) << 32) | (static_cast<std::uint64_t>(lanes) << 16) | 1u,
-                 std::memory_order_release);
-    claim_.notify_all();
+                 std::memory_order_seq_cst);
+    // A notify is an atomic add on a word the waiting side reads, even with nobody asleep: only when a worker
+    // may sleep (sequentially consistent with its flag, so it either sees the new claim or is woken).
+    if (workers_sleeping_.load(std::memory_order_seq_cst) > 0) claim_.notify_all();
     lanes_run_.fetch_add(static_cast<std::uint64_t>(lanes), std::memory_order_relaxed);
     fn(ctx, 0);
     done_.fetch_add(1, std::memory_order_acq_rel);
@@ -85,7 +96,9 @@ void WorkerPool::runRaw(int lanes, LaneFn fn, void* ctx) {
         if (polls < kSpinPolls) {
             relax(polls);
         } else {
-            done_.wait(d, std::memory_order_acquire);
+            caller_sleeping_.store(true, std::memory_order_seq_cst);
+            if (done_.load(std::memory_order_seq_cst) == d) done_.wait(d, std::memory_order_acquire);
+            caller_sleeping_.store(false, std::memory_order_relaxed);
         }
     }
 }
@@ -98,7 +111,9 @@ void WorkerPool::workerLoop() {
             if (polls < kSpinPolls) {
                 relax(polls);
             } else {
-                claim_.wait(c, std::memory_order_acquire);
+                workers_sleeping_.fetch_add(1, std::memory_order_seq_cst);
+                if (claim_.load(std::memory_order_seq_cst) == c) claim_.wait(c, std::memory_order_acquire);
+                workers_sleeping_.fetch_sub(1, std::memory_order_relaxed);
             }
             c = claim_.load(std::memory_order_acquire);
         }

@@ -100,6 +100,10 @@ private:
     // neither claim a lane of a later run() nor read the lane count of one that is being set up.
     std::atomic<std::uint64_t> claim_{0};
     std::atomic<int> done_{0};  // lanes finished in the current run()
+    // Who may be asleep in a wait (set before the last check of the value it waits on), so the other side
+    // notifies only then.
+    std::atomic<int> workers_sleeping_{0};
+    std::atomic<bool> caller_sleeping_{false};
     std::atomic<bool> stop_{false};
     std::atomic<std::uint64_t> lanes_run_{0}, worker_lanes_{0};
     LaneFn fn_ = nullptr;  // read only by the holder of a claimed lane: its run() cannot end meanwhile

@@ -3,6 +3,7 @@
 // count of an earlier one: an early version did, and hung on an over-counted run).
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <thread>
 #include <vector>
 
@@ -77,4 +78,31 @@ TEST_CASE("worker pool: sumHalves adds the halves in the documented order, the s
     const double two = WorkerPool::sumHalves<double>(&pool, n, term);
     CHECK(one == want);
     CHECK(two == want);
+}
+
+TEST_CASE("worker pool: a worker asleep between runs and a caller asleep on a long lane are both woken") {
+    // The spins give up after kSpinPolls (well under a millisecond). A pause of 5 ms before each run puts the
+    // worker to sleep; the caller's own lane then takes 2 ms, time for the woken worker to claim lane 1, which
+    // takes 5 ms, so the caller falls asleep waiting for it. Each side notifies only a sleeper it sees flagged:
+    // a lost wake-up of the worker leaves lane 1 to the caller (counted below), one of the caller hangs here.
+    using namespace std::chrono_literals;
+    WorkerPool pool(2);
+    const std::thread::id caller = std::this_thread::get_id();
+    int worker_lanes = 0;
+    constexpr int kRuns = 20;
+    for (int it = 0; it < kRuns; ++it) {
+        std::this_thread::sleep_for(5ms);
+        auto fn = [&](int lane) {
+            if (lane == 0) {
+                std::this_thread::sleep_for(2ms);
+            } else if (std::this_thread::get_id() != caller) {
+                ++worker_lanes;
+                std::this_thread::sleep_for(5ms);
+            }
+        };
+        pool.run(2, fn);
+    }
+    // A futex wake-up takes microseconds to tens of microseconds here; 2 ms leaves room for a busy machine,
+    // so all but a few lanes go to the worker (none would without the wake-up).
+    CHECK(worker_lanes >= kRuns - 3);
 }
