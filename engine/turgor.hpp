@@ -8,4 +8,11 @@ namespace cellsim {
 // keeps its compression history). Falls back to all particles when none is interior. [Pa]
 double interiorTurgor(const World& world);
 
+struct TurgorAndWater {
+    double turgor_Pa = 0;      // interiorTurgor(world) [Pa]
+    double water_mass_kg = 0;  // world.waterMass() [kg]
+};
+// Both in one pass over the fluid, with the same bits as the two calls (one parallel loop instead of two).
+TurgorAndWater interiorTurgorAndWaterMass(const World& world);
+
 }  // namespace cellsim

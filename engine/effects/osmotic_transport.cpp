@@ -39,10 +39,10 @@ public:
     }
     void run(Phase, World& world) override {
         auto& f = world.fluid;
-        const double m = world.waterMass();
+        const TurgorAndWater tw = interiorTurgorAndWaterMass(world);
+        const double m = tw.water_mass_kg, turgor = tw.turgor_Pa;
         if (m <= 0) return;
         const double pi = osmoticPotential(m);
-        const double turgor = interiorTurgor(world);
         double gap = psi_e_Pa_ - (turgor + pi);
         world.water_potential_gap_Pa = gap;
         if (clip_Pa_ > 0) gap = std::clamp(gap, -clip_Pa_, clip_Pa_);
