@@ -57,17 +57,30 @@ void NeighbourSearch::buildFluidBlocks(World& world) {
 
 void NeighbourSearch::update(World& world) {
     updateVirtualBeads(world);
-    if (!valid_ || world.smoothing_length_m != built_h_m_ || movedTooFar(world)) rebuild(world);
+    // On two threads the near-wall flags are set in the same parallel pass as the displacement check, from the
+    // current lists; a rebuild (rare) then sets them again from the new ones.
+    const bool flag_in_check = world.request.contact_pairs && splitNearWall(world) && !near_pairs_stale_;
+    const bool rebuild_now = !valid_ || world.smoothing_length_m != built_h_m_ || movedTooFar(world, flag_in_check);
+    if (rebuild_now) rebuild(world);
     if (world.request.fluid_pairs) refreshFluidPairs(world);
-    if (world.request.contact_pairs) refreshNearWall(world);
+    if (world.request.contact_pairs && (rebuild_now || !flag_in_check)) refreshNearWall(world);
 }
 
-bool NeighbourSearch::movedTooFar(const World& world) const {
+bool NeighbourSearch::splitNearWall(const World& world) {
+    return world.pool && world.pool->threads() >= 2 && world.fluid.size() >= WorkerPool::kMinSplit;
+}
+
+bool NeighbourSearch::movedTooFar(World& world, bool flag_near_wall) {
     // A virtual bead moves by at most the larger displacement of its two end beads, so checking the beads
     // covers it.
     const double limit2 = 0.25 * skin_m_ * skin_m_;
     const auto& f = world.fluid;
     if (f.size() != fluid_x0_.size() || world.wall.size() != wall_x0_.size()) return true;
+    const auto& w = world.wall;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+        const double dx = w.x[k] - wall_x0_[k], dy = w.y[k] - wall_y0_[k];
+        if (dx * dx + dy * dy > limit2) return true;
+    }
     // Split like the per-particle loops (each thread reads the positions it wrote); any order finds the same.
     bool moved[2] = {false, false};
     WorkerPool::forHalves(world.pool, f.size(), [&](int l) {
@@ -79,14 +92,9 @@ bool NeighbourSearch::movedTooFar(const World& world) const {
             far = dx * dx + dy * dy > limit2;
         }
         moved[l] = far;
+        if (flag_near_wall && !far) flagNearWallHalf(world, l);
     });
-    if (moved[0] || moved[1]) return true;
-    const auto& w = world.wall;
-    for (std::size_t k = 0; k < w.size(); ++k) {
-        const double dx = w.x[k] - wall_x0_[k], dy = w.y[k] - wall_y0_[k];
-        if (dx * dx + dy * dy > limit2) return true;
-    }
-    return false;
+    return moved[0] || moved[1];
 }
 
 namespace {
@@ -327,30 +335,42 @@ void NeighbourSearch::refreshFluidPairs(World& world) const {
                                           : refreshPairsFor<false>(world.kernel, world.fluid, p, h);
 }
 
+namespace {
+// Flags particle a when centre c lies within 2h (a flag does not depend on the order the pairs are visited in);
+// a particle already flagged by a nearer centre is skipped.
+inline void flagPair(World& world, double lim2, std::uint32_t a, std::uint32_t c) {
+    auto& f = world.fluid;
+    if (f.near_wall[a]) return;
+    const std::size_t nw = world.wall.size();
+    const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
+    const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
+    const double dx = f.x[a] - cx, dy = f.y[a] - cy;
+    if (dx * dx + dy * dy < lim2) f.near_wall[a] = 1;
+}
+}  // namespace
+
+void NeighbourSearch::flagNearWallHalf(World& world, int half) const {
+    auto& f = world.fluid;
+    const double lim = 2.0 * world.smoothing_length_m;
+    const std::uint32_t n = static_cast<std::uint32_t>(f.size());
+    const std::uint32_t first = half == 0 ? 0 : n / 2, last = half == 0 ? n / 2 : n;
+    std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
+    for (const NearPair& q : near_pairs_[half]) flagPair(world, lim * lim, q.fluid, q.centre);
+}
+
 void NeighbourSearch::refreshNearWall(World& world) {
     auto& f = world.fluid;
     f.near_wall.resize(f.size());
     const double lim = 2.0 * world.smoothing_length_m;
-    const double lim2 = lim * lim;
-    const std::size_t nw = world.wall.size();
     const auto& p = world.contact_pairs;
-    // Flags a particle when a centre lies within 2h (a flag does not depend on the order the pairs are visited
-    // in); a particle already flagged by a nearer centre is skipped.
-    auto flag = [&](std::uint32_t a, std::uint32_t c) {
-        if (f.near_wall[a]) return;
-        const double cx = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
-        const double cy = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
-        const double dx = f.x[a] - cx, dy = f.y[a] - cy;
-        if (dx * dx + dy * dy < lim2) f.near_wall[a] = 1;
-    };
     const std::uint32_t n = static_cast<std::uint32_t>(f.size());
-    if (!world.pool || world.pool->threads() == 1 || n < WorkerPool::kMinSplit) {  // one pass over the list
+    if (!splitNearWall(world)) {  // one pass over the list
         std::fill(f.near_wall.begin(), f.near_wall.end(), std::uint8_t{0});
-        for (std::size_t q = 0; q < p.fluid.size(); ++q) flag(p.fluid[q], p.centre[q]);
+        for (std::size_t q = 0; q < p.fluid.size(); ++q) flagPair(world, lim * lim, p.fluid[q], p.centre[q]);
         return;
     }
     // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves), from that half's pairs,
-    // which the same thread takes from the list after a rebuild.
+    // which the same thread takes from the list after a rebuild or load.
     const bool stale = near_pairs_stale_;
     near_pairs_stale_ = false;
     WorkerPool::forHalves(world.pool, n, [&](int half) {
@@ -361,8 +381,7 @@ void NeighbourSearch::refreshNearWall(World& world) {
             for (std::size_t q = 0; q < p.fluid.size(); ++q)
                 if (p.fluid[q] >= first && p.fluid[q] < last) mine.push_back({p.fluid[q], p.centre[q]});
         }
-        std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
-        for (const NearPair& q : mine) flag(q.fluid, q.centre);
+        flagNearWallHalf(world, half);
     });
 }
 

@@ -37,7 +37,11 @@ public:
 
 private:
     void rebuild(World& world);
-    bool movedTooFar(const World& world) const;
+    // Whether a bead or particle moved more than skin/2 since the build; with flag_near_wall, each thread also
+    // sets the near-wall flags of its half of the fluid from the current lists (where it found none moved).
+    bool movedTooFar(World& world, bool flag_near_wall);
+    static bool splitNearWall(const World& world);  // the near-wall flags set by halves on two threads
+    void flagNearWallHalf(World& world, int half) const;
     void buildFluidPairs(World& world, double cutoff_m);
     void buildContactPairs(World& world, double cutoff_m, double force_cutoff_m);
     void buildWallPairs(World& world, double cutoff_m);
