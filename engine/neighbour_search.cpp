@@ -227,65 +227,84 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
 void NeighbourSearch::buildContactPairs(World& world, double cutoff_m, double force_cutoff_m) {
     const auto& f = world.fluid;
     auto& p = world.contact_pairs;
-    p.fluid.clear();
-    p.centre.clear();
-    near_only_fluid_.clear();
-    near_only_centre_.clear();
     const double c2 = cutoff_m * cutoff_m;
     const double force2 = std::min(force_cutoff_m, cutoff_m) * std::min(force_cutoff_m, cutoff_m);
     const std::size_t nw = world.wall.size();
-    for (std::size_t c = 0; c < 2 * nw; ++c) {
-        const double cxm = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
-        const double cym = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
-        // Centres outside the fluid grid still find particles in the clamped border cells: the grid
-        // spans the fluid's bounding box, so clamping loses nothing within one cell of it.
-        const int gx = static_cast<int>(std::floor((cxm - grid_x0_) / cell_m_));
-        const int gy = static_cast<int>(std::floor((cym - grid_y0_) / cell_m_));
-        for (int oy = gy - 1; oy <= gy + 1; ++oy) {
-            if (oy < 0 || oy >= ny_) continue;
-            for (int ox = gx - 1; ox <= gx + 1; ++ox) {
-                if (ox < 0 || ox >= nx_) continue;
-                const std::uint32_t o = static_cast<std::uint32_t>(oy * nx_ + ox);
-                for (std::uint32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) {
-                    const std::uint32_t a = cell_particles_[t];
-                    const double dx = f.x[a] - cxm, dy = f.y[a] - cym;
-                    const double d2 = dx * dx + dy * dy;
-                    if (d2 < force2) {
-                        p.fluid.push_back(a);
-                        p.centre.push_back(static_cast<std::uint32_t>(c));
-                    } else if (d2 < c2) {
-                        near_only_fluid_.push_back(a);
-                        near_only_centre_.push_back(static_cast<std::uint32_t>(c));
+    // The centres in two halves (the wall beads, then the virtual beads), each half's pairs found on one thread
+    // and joined in centre order below: the same list as one pass over the centres.
+    auto search = [&](int lane) {
+        ContactLane& out = contact_lane_[lane];
+        for (auto* v : {&out.force_fluid, &out.force_centre, &out.near_fluid, &out.near_centre}) v->clear();
+        for (std::size_t c = lane == 0 ? 0 : nw; c < (lane == 0 ? nw : 2 * nw); ++c) {
+            const double cxm = c < nw ? world.wall.x[c] : world.virt.x[c - nw];
+            const double cym = c < nw ? world.wall.y[c] : world.virt.y[c - nw];
+            // Centres outside the fluid grid still find particles in the clamped border cells: the grid
+            // spans the fluid's bounding box, so clamping loses nothing within one cell of it.
+            const int gx = static_cast<int>(std::floor((cxm - grid_x0_) / cell_m_));
+            const int gy = static_cast<int>(std::floor((cym - grid_y0_) / cell_m_));
+            for (int oy = gy - 1; oy <= gy + 1; ++oy) {
+                if (oy < 0 || oy >= ny_) continue;
+                for (int ox = gx - 1; ox <= gx + 1; ++ox) {
+                    if (ox < 0 || ox >= nx_) continue;
+                    const std::uint32_t o = static_cast<std::uint32_t>(oy * nx_ + ox);
+                    for (std::uint32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) {
+                        const std::uint32_t a = cell_particles_[t];
+                        const double dx = f.x[a] - cxm, dy = f.y[a] - cym;
+                        const double d2 = dx * dx + dy * dy;
+                        if (d2 < force2) {
+                            out.force_fluid.push_back(a);
+                            out.force_centre.push_back(static_cast<std::uint32_t>(c));
+                        } else if (d2 < c2) {
+                            out.near_fluid.push_back(a);
+                            out.near_centre.push_back(static_cast<std::uint32_t>(c));
+                        }
                     }
                 }
             }
         }
-    }
+    };
+    WorkerPool::forHalves(world.pool, f.size(), search);
     // The contact force loops over the first part only: with r_c = 6 um and 2h = 13.6 um (fresh_cell) it is
     // about a quarter of the list.
-    p.force_count = p.fluid.size();
-    p.fluid.insert(p.fluid.end(), near_only_fluid_.begin(), near_only_fluid_.end());
-    p.centre.insert(p.centre.end(), near_only_centre_.begin(), near_only_centre_.end());
+    const ContactLane &a = contact_lane_[0], &b = contact_lane_[1];
+    p.force_count = a.force_fluid.size() + b.force_fluid.size();
+    p.fluid.clear();
+    p.centre.clear();
+    for (const auto* v : {&a.force_fluid, &b.force_fluid, &a.near_fluid, &b.near_fluid})
+        p.fluid.insert(p.fluid.end(), v->begin(), v->end());
+    for (const auto* v : {&a.force_centre, &b.force_centre, &a.near_centre, &b.near_centre})
+        p.centre.insert(p.centre.end(), v->begin(), v->end());
 }
 
 void NeighbourSearch::buildWallPairs(World& world, double cutoff_m) {
     const auto& w = world.wall;
     auto& p = world.wall_pairs;
-    p.k.clear();
-    p.l.clear();
     const std::size_t n = w.size();
     const double c2 = cutoff_m * cutoff_m;
     // The ring has O(100-1000) beads and is rebuilt rarely: a direct double loop is cheaper than a grid here.
-    for (std::size_t k = 0; k < n; ++k) {
-        for (std::size_t l = k + 2; l < n; ++l) {
-            if (k == 0 && l == n - 1) continue;  // bonded across the ring closure
-            const double dx = w.x[k] - w.x[l], dy = w.y[k] - w.y[l];
-            if (dx * dx + dy * dy < c2) {
-                p.k.push_back(static_cast<std::uint32_t>(k));
-                p.l.push_back(static_cast<std::uint32_t>(l));
+    // Bead k is tested against the n - k - 2 beads above it, so the first lane takes k < n (1 - 1/sqrt 2), half
+    // the tests; the lanes' pairs are joined in k order, the list of one pass.
+    const std::size_t split = static_cast<std::size_t>(static_cast<double>(n) * (1.0 - 1.0 / std::sqrt(2.0)));
+    auto search = [&](int lane) {
+        std::vector<std::uint32_t>&kk = wall_lane_k_[lane], &ll = wall_lane_l_[lane];
+        kk.clear();
+        ll.clear();
+        for (std::size_t k = lane == 0 ? 0 : split; k < (lane == 0 ? split : n); ++k) {
+            for (std::size_t l = k + 2; l < n; ++l) {
+                if (k == 0 && l == n - 1) continue;  // bonded across the ring closure
+                const double dx = w.x[k] - w.x[l], dy = w.y[k] - w.y[l];
+                if (dx * dx + dy * dy < c2) {
+                    kk.push_back(static_cast<std::uint32_t>(k));
+                    ll.push_back(static_cast<std::uint32_t>(l));
+                }
             }
         }
-    }
+    };
+    WorkerPool::forHalves(world.pool, world.fluid.size(), search);
+    p.k.assign(wall_lane_k_[0].begin(), wall_lane_k_[0].end());
+    p.k.insert(p.k.end(), wall_lane_k_[1].begin(), wall_lane_k_[1].end());
+    p.l.assign(wall_lane_l_[0].begin(), wall_lane_l_[0].end());
+    p.l.insert(p.l.end(), wall_lane_l_[1].begin(), wall_lane_l_[1].end());
 }
 
 namespace {

@@ -59,7 +59,12 @@ private:
     double grid_x0_ = 0, grid_y0_ = 0, cell_m_ = 0;
     int nx_ = 0, ny_ = 0;
     std::vector<std::uint32_t> cell_start_, cell_particles_, particle_cell_;
-    std::vector<std::uint32_t> near_only_fluid_, near_only_centre_;  // contact pairs beyond the force cutoff
+    // Each lane's contact pairs (within the force cutoff, and beyond it) and wall pairs, joined in order.
+    struct ContactLane {
+        std::vector<std::uint32_t> force_fluid, force_centre, near_fluid, near_centre;
+    };
+    ContactLane contact_lane_[2];
+    std::vector<std::uint32_t> wall_lane_k_[2], wall_lane_l_[2];
     PairBlockBuilder block_builder_;
     // The contact pairs (fluid particle, centre) of each half of the fluid, so that each thread flags its half
     // from its own pairs instead of every thread reading the whole list; taken from the list after each
