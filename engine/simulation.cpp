@@ -17,9 +17,10 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // numerics.threads = 0: two threads from this many fluid particles on. Measured (cellsim bench throughput,
-// docs/performance.md): with the cores free 1.40x / 1.59x / 1.68x at N_f = 500 / 2000 / 8000, with both cores
-// busy 0.7-0.8x (median); a short step (40 us at N_f = 500) loses most when a thread is descheduled, and the
-// machines this runs on are shared (sweeps, the app's UI), so small cells stay on one thread.
+// docs/performance.md, sixth round): with the cores free 0.92-1.30x / 1.17-1.34x / 1.56-1.84x at N_f = 500 /
+// 2000 / 8000, with both cores busy 0.7-0.8x (median, round 3); a short step (25 us at N_f = 500) loses most
+// when a thread is descheduled, and the machines this runs on are shared (sweeps, the app's UI), so small
+// cells stay on one thread.
 constexpr std::size_t kAutoThreadsMinFluid = 2000;
 
 int threadsFor(int requested, std::size_t n_fluid) {
