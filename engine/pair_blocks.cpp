@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/simd4.hpp"
 #include "engine/worker_pool.hpp"
 
 namespace cellsim {
 
 namespace {
+using simd::f64x4;
+using simd::i64x4;
 constexpr std::size_t W = FluidPairBlocks::kWidth;
 constexpr double kFarAway_m = 1e20;  // padding slots: beyond any cutoff of any real slot
 }  // namespace
@@ -117,6 +120,8 @@ void PairBlockBuilder::searchSlots(std::size_t s0, std::size_t s1, double cutoff
     entries.swap(lane_entries);
     entries.clear();
     const double c2 = cutoff_m * cutoff_m;
+    const f64x4 c2v = simd::splat(c2);
+    const i64x4 lane{0, 1, 2, 3};
     const std::size_t nb = band_first_slot_.size() - 1;
     // Per band above (k = 1 .. reach), the window [lo, hi) of slots with |x_t - x| <= cutoff: as s runs along
     // its band x grows, so both ends only move forward (no search, no unpredictable branches).
@@ -141,14 +146,17 @@ void PairBlockBuilder::searchSlots(std::size_t s0, std::size_t s1, double cutoff
             }
             if (hi[k] < lo[k]) hi[k] = lo[k];
             while (hi[k] < end && slot_x_[hi[k]] <= x + cutoff_m) ++hi[k];
-            for (std::size_t t = lo[k]; t < hi[k];) {
-                const std::size_t block = t / W, stop = std::min((block + 1) * W, hi[k]);
-                bool partner = false;
-                for (; t < stop; ++t) {
-                    const double dx = slot_x_[t] - x, dy = slot_y_[t] - y;
-                    partner |= dx * dx + dy * dy < c2;
-                }
-                if (partner) entries.push_back(static_cast<std::uint32_t>(block));
+            // The window's blocks, four slots at a time (a block never spans two bands: they are padded to
+            // whole blocks); a partner is a slot of the window within the cutoff, as one slot at a time.
+            const i64x4 lo_v = i64x4{} + static_cast<std::int64_t>(lo[k]);
+            const i64x4 hi_v = i64x4{} + static_cast<std::int64_t>(hi[k]);
+            for (std::size_t block = lo[k] / W; block * W < hi[k]; ++block) {
+                const std::size_t t0 = block * W;
+                const f64x4 dx = simd::load(slot_x_.data() + t0) - x, dy = simd::load(slot_y_.data() + t0) - y;
+                const i64x4 t = lane + static_cast<std::int64_t>(t0);
+                const i64x4 partner = (dx * dx + dy * dy < c2v) & (t >= lo_v) & (t < hi_v);
+                if (partner[0] | partner[1] | partner[2] | partner[3])
+                    entries.push_back(static_cast<std::uint32_t>(block));
             }
         }
     }
