@@ -67,7 +67,7 @@ void NeighbourSearch::update(World& world) {
 }
 
 bool NeighbourSearch::splitNearWall(const World& world) {
-    return world.pool && world.pool->threads() >= 2 && world.fluid.size() >= WorkerPool::kMinSplit;
+    return WorkerPool::splitsHalves(world.pool, world.fluid.size());
 }
 
 bool NeighbourSearch::movedTooFar(World& world, bool flag_near_wall) {

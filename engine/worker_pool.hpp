@@ -51,11 +51,16 @@ public:
         pool->run(parts, lane);
     }
 
+    // Whether forHalves runs the two halves of n items on two threads.
+    static bool splitsHalves(const WorkerPool* pool, std::size_t n, std::size_t min_split = kMinSplit) {
+        return pool && pool->threads() >= 2 && n >= min_split;
+    }
+
     // fn(0) and fn(1), for work cut into the two halves of the particles: on the two threads that own those
     // halves in forRanges (with two or more threads and n >= min_split), else one after the other here.
     template <class F>
     static void forHalves(WorkerPool* pool, std::size_t n, F&& fn, std::size_t min_split = kMinSplit) {
-        if (pool && pool->threads() >= 2 && n >= min_split) {
+        if (splitsHalves(pool, n, min_split)) {
             pool->run(2, fn);
         } else {
             fn(0);
