@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# No fused multiply-add contraction: results must not depend on the compiler's choice (determinism, issue 7).
+# No fused multiply-add contraction: results must not depend on the compiler's choice (docs/determinism.md).
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 option(CELLSIM_NATIVE "Optimise for the building machine's CPU (-march=native): about 25 % faster here" ON)
@@ -24,6 +24,20 @@ if(CELLSIM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 option(CELLSIM_WITH_GL "Build the renderer (OSMesa headless and GLFW window) and the ImGui app" ON)
+option(CELLSIM_TSAN "ThreadSanitizer on every target (-fsanitize=thread): the worker pool, the engine thread, sweeps" OFF)
+if(CELLSIM_TSAN)
+  add_compile_options(-fsanitize=thread -g)
+  add_link_options(-fsanitize=thread)
+endif()
+option(CELLSIM_SANITIZE "AddressSanitizer and UndefinedBehaviorSanitizer on every target" OFF)
+if(CELLSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+option(CELLSIM_WERROR "Treat compiler warnings as errors (CI's sanitizer builds)" OFF)
+if(CELLSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -46,3 +60,7 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# `cmake --install build --prefix P`: P/bin/cellsim finds its scenes and reference data in P/share/cellsim.
+install(TARGETS cellsim RUNTIME DESTINATION bin)
+install(DIRECTORY assets/ DESTINATION share/cellsim)

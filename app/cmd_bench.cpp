@@ -11,10 +11,10 @@
 
 #include "app/commands.hpp"
 #include "app/scene_paths.hpp"
-#include "engine/input_error.hpp"
-#include "engine/output/atomic_file.hpp"
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/step/simulation.hpp"
 
 namespace cellsim::app {
 

@@ -23,12 +23,12 @@
 
 #include "app/commands.hpp"
 #include "app/scene_paths.hpp"
-#include "engine/input_error.hpp"
-#include "engine/output/atomic_file.hpp"
-#include "engine/presets.hpp"
-#include "engine/runner.hpp"
-#include "engine/scene.hpp"
-#include "engine/sweep.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/scene/presets.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/study/sweep.hpp"
 
 namespace cellsim::app {
 

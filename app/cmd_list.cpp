@@ -5,9 +5,9 @@
 
 #include "app/commands.hpp"
 #include "app/scene_paths.hpp"
-#include "engine/effect.hpp"
-#include "engine/input_error.hpp"
-#include "engine/scene.hpp"
+#include "engine/effects/effect.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/scene/scene.hpp"
 
 namespace cellsim::app {
 

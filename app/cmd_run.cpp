@@ -10,15 +10,15 @@
 #include "app/commands.hpp"
 #include "app/progress.hpp"
 #include "app/scene_paths.hpp"
-#include "engine/input_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/output/run_outputs.hpp"
 #include "engine/output/vtk_writer.hpp"
-#include "engine/presets.hpp"
-#include "engine/protocol.hpp"
-#include "engine/runner.hpp"
-#include "engine/state_file.hpp"
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
+#include "engine/scene/presets.hpp"
+#include "engine/run/protocol.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/run/state_file.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/step/simulation.hpp"
 
 namespace cellsim::app {
 

@@ -2,7 +2,7 @@
 // A per-case scene ([[state]] tables, protocol P1) runs its states in parallel (--jobs); a continuous scene
 // (protocol P2) is one run whose stages marked `state = true` are the states (the drying path matters: each
 // level starts from the one before, as in an oven); with `steady_state.branch_holds` its states' holds run as
-// branches off the drying path, on --jobs threads (engine/branched_sweep.hpp). Either way every state's run writes
+// branches off the drying path, on --jobs threads (engine/run/branched_sweep.hpp). Either way every state's run writes
 // DIR/states/NN/stages.csv and a state file per stage end, and the figures are made from those files, so
 // `--emit-jobs` (one `cellsim run` line per state, for GNU parallel or a Slurm array) and `--merge` give the
 // same outputs as a local sweep.
@@ -19,14 +19,14 @@
 
 #include "app/commands.hpp"
 #include "app/scene_paths.hpp"
-#include "engine/input_error.hpp"
-#include "engine/output/atomic_file.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/core/atomic_file.hpp"
 #include "engine/output/run_outputs.hpp"
-#include "engine/branched_sweep.hpp"
-#include "engine/runner.hpp"
-#include "engine/state_file.hpp"
-#include "engine/scene.hpp"
-#include "engine/sweep.hpp"
+#include "engine/run/branched_sweep.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/run/state_file.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/study/sweep.hpp"
 #ifdef CELLSIM_HAVE_RENDER
 #include "render/headless_renderer.hpp"
 #include "render/image_compose.hpp"
@@ -60,7 +60,7 @@ std::string stageFile(const std::string& dir, std::size_t stage) {
     return (fs::path(dir) / name).string();
 }
 
-// A continuous scene with branched holds (engine/branched_sweep.hpp): the same files as an unbranched run.
+// A continuous scene with branched holds (engine/run/branched_sweep.hpp): the same files as an unbranched run.
 void runBranchedState(const Scene& scene, const std::string& dir, int jobs) {
     std::mutex mutex;
     BranchedRunResult r;
@@ -233,7 +233,7 @@ int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::pa
     const std::vector<SweepRow> rows = sweepRows(tables);
     std::vector<ReferenceSet> refs;
     std::vector<std::string> ref_files = a.references;
-    const fs::path builtin = fs::path(CELLSIM_ASSET_DIR) / "reference";
+    const fs::path builtin = referenceDirectory();
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(builtin, ec))
         if (e.path().extension() == ".csv") ref_files.push_back(e.path().string());

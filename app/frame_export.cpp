@@ -1,6 +1,6 @@
 #include "app/frame_export.hpp"
 
-#include "engine/input_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "render/headless_renderer.hpp"
 #include "render/png_writer.hpp"
 

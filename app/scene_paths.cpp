@@ -8,10 +8,20 @@ namespace cellsim::app {
 
 namespace fs = std::filesystem;
 
-std::string sceneDirectory() {
-    if (const char* env = std::getenv("CELLSIM_ASSETS")) return std::string(env) + "/scenes";
-    return std::string(CELLSIM_ASSET_DIR) + "/scenes";
+std::string assetDirectory() {
+    if (const char* env = std::getenv("CELLSIM_ASSETS")) return env;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const fs::path installed = exe.parent_path().parent_path() / "share" / "cellsim";
+        if (fs::is_directory(installed / "scenes", ec)) return installed.string();
+    }
+    return CELLSIM_ASSET_DIR;
 }
+
+std::string sceneDirectory() { return assetDirectory() + "/scenes"; }
+
+std::string referenceDirectory() { return assetDirectory() + "/reference"; }
 
 std::string resolveScene(const std::string& arg) {
     if (fs::exists(arg)) return arg;

@@ -11,11 +11,11 @@
 #include <numbers>
 #include <sys/wait.h>
 
-#include "engine/input_error.hpp"
-#include "engine/presets.hpp"
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
-#include "engine/sweep.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/scene/presets.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/step/simulation.hpp"
+#include "engine/study/sweep.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;
@@ -24,7 +24,7 @@ namespace {
 
 constexpr double kRho0 = 1000.0, kH = 100e-6, kSpacing = 5e-6;
 
-// The quartic written out again here (MODEL §2.8), so the hand values do not depend on engine/kernel.hpp.
+// The quartic written out again here (MODEL §2.8), so the hand values do not depend on engine/core/kernel.hpp.
 double quarticW(double r, double h) {
     const double q = r / h;
     if (q >= 2.0) return 0.0;

@@ -10,10 +10,10 @@
 #include <mutex>
 #include <sys/wait.h>
 
-#include "engine/branched_sweep.hpp"
-#include "engine/runner.hpp"
-#include "engine/scene.hpp"
-#include "engine/sweep.hpp"
+#include "engine/run/branched_sweep.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/study/sweep.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;
@@ -150,7 +150,7 @@ TEST_CASE("drying accelerators: wall mass x 2, c_d 3e4 and dt 0.75 of the limit 
 
 TEST_CASE("branched holds: the drying path leaving each state at water balance keeps the unbranched run's states") {
     // water_potential_drying reduced to fresh, Psi_e = -0.15 MPa (turgid), -0.75 MPa (flaccid, X/X0 ~ 0.4) and
-    // -1.0 MPa, once as one unbranched path and once with branch_holds (engine/branched_sweep.hpp): the path
+    // -1.0 MPa, once as one unbranched path and once with branch_holds (engine/run/branched_sweep.hpp): the path
     // leaves -0.15 and -0.75 MPa at the first sample after the ramp with |Psi_c - Psi_e| < 1 kPa, so -0.75 and
     // -1.0 MPa start their ramps from a cell whose water balances but whose wall still settles.
     auto reduced = [](bool branched) {

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/effect.hpp"
-#include "engine/runner.hpp"
-#include "engine/scene.hpp"
-#include "engine/shape_metrics.hpp"
-#include "engine/turgor.hpp"
+#include "engine/effects/effect.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/core/shape_metrics.hpp"
+#include "engine/core/turgor.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;

@@ -4,8 +4,8 @@
 
 #include <set>
 
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/step/simulation.hpp"
 
 using namespace cellsim;
 

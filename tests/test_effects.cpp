@@ -6,9 +6,9 @@
 #include <numbers>
 #include <random>
 
-#include "engine/kernel.hpp"
-#include "engine/turgor.hpp"
-#include "engine/worker_pool.hpp"
+#include "engine/core/kernel.hpp"
+#include "engine/core/turgor.hpp"
+#include "engine/core/worker_pool.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;

@@ -1,4 +1,4 @@
-// The fused fluid pair pass (engine/fluid_pair_pass.cpp) over the pair blocks of four (engine/pair_blocks.cpp)
+// The fused fluid pair pass (engine/step/fluid_pair_pass.cpp) over the pair blocks of four (engine/step/pair_blocks.cpp)
 // against an independent all-pairs sum of the same SPH terms written out here from MODEL §2.6, §2.7, §2.9:
 // every pair within 2h counted once, none missed, for each kernel, and still so after the particles moved
 // (less than half the skin) without a rebuild. The blocks themselves against all pairs within their cutoff.
@@ -9,11 +9,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/fluid_pair_pass.hpp"
-#include "engine/kernel.hpp"
-#include "engine/neighbour_search.hpp"
-#include "engine/pair_blocks.hpp"
-#include "engine/world.hpp"
+#include "engine/step/fluid_pair_pass.hpp"
+#include "engine/core/kernel.hpp"
+#include "engine/step/neighbour_search.hpp"
+#include "engine/step/pair_blocks.hpp"
+#include "engine/core/world.hpp"
 
 using namespace cellsim;
 
@@ -30,7 +30,7 @@ struct Lcg {
 
 constexpr double kSpacing_m = 1.4e-6;  // about the fresh_cell lattice (N_f = 500 in a 40 um cell)
 
-// A disc of fluid on a jittered square lattice, row by row as engine/setup.cpp lays it out, with velocities,
+// A disc of fluid on a jittered square lattice, row by row as engine/scene/setup.cpp lays it out, with velocities,
 // densities and pressure terms that vary from particle to particle.
 World jitteredDisc(KernelType kernel, int radius_spacings, std::vector<double>& pressure_coeff) {
     World w;

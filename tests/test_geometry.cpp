@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/geometry.hpp"
+#include "engine/core/geometry.hpp"
 
 using namespace cellsim;
 

@@ -13,8 +13,8 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "engine/runner.hpp"
-#include "engine/scene.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/scene/scene.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/kernel.hpp"
+#include "engine/core/kernel.hpp"
 
 using namespace cellsim;
 

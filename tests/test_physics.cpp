@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/protocol.hpp"
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
+#include "engine/run/protocol.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/step/simulation.hpp"
 
 using namespace cellsim;
 

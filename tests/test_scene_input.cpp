@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sys/wait.h>
 
-#include "engine/input_error.hpp"
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/step/simulation.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;

@@ -11,12 +11,12 @@
 #include <limits>
 #include <thread>
 
-#include "engine/input_error.hpp"
-#include "engine/runner.hpp"
-#include "engine/scene.hpp"
-#include "engine/state_archive.hpp"
-#include "engine/state_file.hpp"
-#include "engine/worker_pool.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/core/state_archive.hpp"
+#include "engine/run/state_file.hpp"
+#include "engine/core/worker_pool.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;
@@ -134,7 +134,7 @@ TEST_CASE("determinism: the same scene in 1 thread and in 2 concurrent threads g
 
 TEST_CASE("determinism: threads inside a step (numerics.threads = 1, 2, 3) give one state hash") {
     // The fused pair pass cuts the pair list into fixed lanes with their own accumulators, reduced in lane
-    // order, so the thread count decides only who sums a lane (engine/fluid_pair_pass.hpp).
+    // order, so the thread count decides only who sums a lane (engine/step/fluid_pair_pass.hpp).
     auto hashWith = [](int threads) {
         Scene s = freshScene();
         applyOverride(s, "numerics.threads=" + std::to_string(threads));

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/effect.hpp"
-#include "engine/world.hpp"
+#include "engine/effects/effect.hpp"
+#include "engine/core/world.hpp"
 
 namespace cellsim::test {
 

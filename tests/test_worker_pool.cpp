@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-#include "engine/worker_pool.hpp"
+#include "engine/core/worker_pool.hpp"
 
 using namespace cellsim;
 

@@ -29,7 +29,7 @@ struct Step { std::uint64_t steps = 1; };   // while paused: advance this many s
 struct Reset {};                              // reload the scene file and start again
 struct LoadScene { std::string path; };       // a scene file (names are resolved by the UI)
 struct SetSpeed { Speed speed; };
-// The accuracy preset (engine/presets.hpp: classroom, balanced, publication; "" = each scene file's own
+// The accuracy preset (engine/scene/presets.hpp: classroom, balanced, publication; "" = each scene file's own
 // settings): reloads the current scene with it, and every scene loaded after it gets it too.
 struct SetAccuracyPreset { std::string name; };
 struct ReleaseHeld {};                        // let the scene's protocol drive the parameters again

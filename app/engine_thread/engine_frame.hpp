@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "app/engine_thread/commands.hpp"
-#include "engine/diagnostics.hpp"
-#include "engine/effect.hpp"
-#include "engine/protocol.hpp"
-#include "engine/simulation.hpp"
+#include "engine/core/diagnostics.hpp"
+#include "engine/effects/effect.hpp"
+#include "engine/run/protocol.hpp"
+#include "engine/step/simulation.hpp"
 #include "engine/snapshot.hpp"
 
 namespace cellsim::app {

@@ -5,10 +5,10 @@
 #include <exception>
 #include <type_traits>
 
-#include "engine/health.hpp"
-#include "engine/input_error.hpp"
-#include "engine/presets.hpp"
-#include "engine/scene.hpp"
+#include "engine/run/health.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/scene/presets.hpp"
+#include "engine/scene/scene.hpp"
 
 namespace cellsim::app {
 namespace {

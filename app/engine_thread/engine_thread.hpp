@@ -22,7 +22,7 @@
 #include "app/engine_thread/command_queue.hpp"
 #include "app/engine_thread/engine_frame.hpp"
 #include "app/engine_thread/triple_buffer.hpp"
-#include "engine/runner.hpp"
+#include "engine/run/runner.hpp"
 
 namespace cellsim::app {
 

@@ -22,7 +22,6 @@ add_library(cellsim_gui STATIC
   shortcuts.cpp
   status_strip.cpp
   view_target.cpp
-  water_potential.cpp
   window_capture.cpp)
 # Headers are included as "app/gui/xxx.hpp"; the ImGui backends' headers sit in imgui/backends.
 target_include_directories(cellsim_gui PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${IMGUI_INCLUDEDIR}/backends)

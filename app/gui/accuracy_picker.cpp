@@ -7,7 +7,7 @@
 
 #include "app/gui/gui_style.hpp"
 #include "app/gui/param_slider.hpp"
-#include "engine/presets.hpp"
+#include "engine/scene/presets.hpp"
 
 namespace cellsim::app::gui {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// The accuracy preset choice (engine/presets.hpp, measured in docs/accuracy.md): a menu beside the water
+// The accuracy preset choice (engine/scene/presets.hpp, measured in docs/accuracy.md): a menu beside the water
 // presets and a row in the side panel, each showing the preset's expected error and cost before it is picked.
 #include "app/engine_thread/engine_frame.hpp"
 #include "app/gui/gui_actions.hpp"

@@ -11,7 +11,7 @@
 #include "app/gui/accuracy_picker.hpp"
 #include "app/gui/gui_style.hpp"
 #include "app/gui/param_slider.hpp"
-#include "app/gui/water_potential.hpp"
+#include "engine/core/water_potential.hpp"
 
 namespace cellsim::app::gui {
 namespace {

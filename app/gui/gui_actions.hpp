@@ -31,7 +31,7 @@ public:
         engine_.push(cmd::SetParameter{table, key, value_si});
     }
     void releaseHeld() { engine_.push(cmd::ReleaseHeld{}); }
-    // An accuracy preset (engine/presets.hpp) or "" for each scene's own settings: restarts the scene.
+    // An accuracy preset (engine/scene/presets.hpp) or "" for each scene's own settings: restarts the scene.
     void setAccuracyPreset(const std::string& name) {
         engine_.push(cmd::SetAccuracyPreset{name});
         ui_.tell(name.empty() ? "Accuracy: the scene's own settings (restarted)" : "Accuracy preset: " + name + " (restarted)");

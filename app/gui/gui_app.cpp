@@ -71,7 +71,7 @@ class Session {
 public:
     Session(GLFWwindow* window, const GuiOptions& options)
         : window_(window), options_(options), engine_(options.scene_path, Speed{}, true, options.accuracy_preset), scenes_(listSceneFiles()),
-          references_(loadReferenceCurves((fs::path(sceneDirectory()).parent_path() / "reference").string())),
+          references_(loadReferenceCurves(referenceDirectory())),
           actions_(engine_, scenes_, ui_), renderer_(glProc),
           view_(glProc, chooseSamples(options.msaa_samples, renderer_)), capture_(glProc) {
         ui_.large_font = options.large_font;

@@ -6,7 +6,7 @@ namespace cellsim::app::gui {
 
 struct GuiOptions {
     std::string scene_path;        // a scene file (resolved by the caller)
-    std::string accuracy_preset;   // engine/presets.hpp name, "" = the scene file's own settings
+    std::string accuracy_preset;   // engine/scene/presets.hpp name, "" = the scene file's own settings
     int frames = 0;                // > 0: draw this many frames once the scene is loaded, then exit
     std::string screenshot_path;   // with frames: save the last frame (whole window) here
     bool large_font = false;

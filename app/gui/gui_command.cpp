@@ -10,7 +10,7 @@
 
 #include "app/gui/gui_app.hpp"
 #include "app/scene_paths.hpp"
-#include "engine/presets.hpp"
+#include "engine/scene/presets.hpp"
 
 namespace cellsim::app {
 

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "engine/effect.hpp"
+#include "engine/effects/effect.hpp"
 
 namespace cellsim::app::gui {
 namespace {

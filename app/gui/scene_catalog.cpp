@@ -4,7 +4,7 @@
 #include <exception>
 #include <filesystem>
 
-#include "engine/scene.hpp"
+#include "engine/scene/scene.hpp"
 
 namespace cellsim::app::gui {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "app/engine_thread/commands.hpp"
-#include "app/gui/water_potential.hpp"
+#include "engine/core/water_potential.hpp"
 #include "render/render_options.hpp"
 
 namespace cellsim::app::gui {

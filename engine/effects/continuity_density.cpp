@@ -1,9 +1,9 @@
 // Continuity density (MODEL §2.7 option 1, Liu & Liu con_density):
 //   d rho_a/dt = sum_b mu_b (v_a - v_b) . grad_a W_ab,   mu_b = m_b / H  (mass per unit height).
 // Wall beads are not SPH particles (MODEL §2 key fact), so only fluid pairs contribute.
-// The pair sum is one term of the fused fluid pair pass (engine/fluid_pair_pass.cpp), which the stepper runs.
+// The pair sum is one term of the fused fluid pair pass (engine/step/fluid_pair_pass.cpp), which the stepper runs.
 #include "engine/effects/effects.hpp"
-#include "engine/fluid_pair_pass.hpp"
+#include "engine/effects/fluid_pair_terms.hpp"
 
 namespace cellsim::effects {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // Descriptions (name, phases, parameters, factory) of every effect; one file per effect.
-#include "engine/effect.hpp"
+#include "engine/effects/effect.hpp"
 
 namespace cellsim::effects {
 

@@ -5,7 +5,7 @@
 // When dt changes between steps (dt following h), the predictor uses the previous step's half and the kick
 // the mean of the two half steps, (dt_prev + dt)/2, which keeps the scheme second order.
 #include "engine/effects/effects.hpp"
-#include "engine/worker_pool.hpp"
+#include "engine/core/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {

@@ -1,8 +1,8 @@
 // Morris, Fox & Zhu (1997) laminar viscosity (MODEL §2.9 option M):
 //   dv_a/dt = sum_b mu_b (eta_a + eta_b) (r_ab . grad_a W_ab) / (rho_a rho_b (r_ab^2 + 0.01 h^2)) v_ab
-// The pair sum is one term of the fused fluid pair pass (engine/fluid_pair_pass.cpp), which the stepper runs.
+// The pair sum is one term of the fused fluid pair pass (engine/step/fluid_pair_pass.cpp), which the stepper runs.
 #include "engine/effects/effects.hpp"
-#include "engine/fluid_pair_pass.hpp"
+#include "engine/effects/fluid_pair_terms.hpp"
 
 namespace cellsim::effects {
 namespace {

@@ -11,8 +11,8 @@
 #include <cmath>
 
 #include "engine/effects/effects.hpp"
-#include "engine/turgor.hpp"
-#include "engine/worker_pool.hpp"
+#include "engine/core/turgor.hpp"
+#include "engine/core/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {

@@ -5,12 +5,12 @@
 // only, balanced by an equal external pressure on every wall segment, so in the continuum it cancels exactly
 // while discretely it keeps the fluid in compression for tensions below p_b (no tensile instability).
 // Turgor, the flux law and all outputs keep P = K(rho/rho0 - 1).
-// The pair sum is one term of the fused fluid pair pass (engine/fluid_pair_pass.cpp), which the stepper runs.
+// The pair sum is one term of the fused fluid pair pass (engine/step/fluid_pair_pass.cpp), which the stepper runs.
 #include <cmath>
 
 #include "engine/effects/effects.hpp"
-#include "engine/fluid_pair_pass.hpp"
-#include "engine/worker_pool.hpp"
+#include "engine/effects/fluid_pair_terms.hpp"
+#include "engine/core/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {

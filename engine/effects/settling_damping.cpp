@@ -2,7 +2,7 @@
 // steady state, not the physical transient. c_d = 1e5 1/s meets the §6.3 steady test at ~100 us instead of
 // ~500 us and moved the prototype's steady values by <= 1 %; tests/test_physics.cpp checks it here.
 #include "engine/effects/effects.hpp"
-#include "engine/worker_pool.hpp"
+#include "engine/core/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {

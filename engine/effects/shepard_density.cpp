@@ -31,7 +31,7 @@
 //    20x more - the collapse that ended in NaN in the prototype. The pass must not replace the continuity
 //    equation.
 #include "engine/effects/effects.hpp"
-#include "engine/fluid_pair_pass.hpp"
+#include "engine/effects/fluid_pair_terms.hpp"
 
 namespace cellsim::effects {
 namespace {

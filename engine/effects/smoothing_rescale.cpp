@@ -60,7 +60,7 @@ private:
             sum_old_[a] = f.mass[a] * w0_old;
             sum_new_[a] = f.mass[a] * w0_new;
         }
-        // Every pair once: slot s against the slots above it in its blocks (engine/pair_blocks.hpp).
+        // Every pair once: slot s against the slots above it in its blocks (engine/step/pair_blocks.hpp).
         const auto& blocks = world.fluid_blocks;
         constexpr std::size_t kW = FluidPairBlocks::kWidth;
         for (std::size_t s = 0; s < blocks.slot_particle.size(); ++s) {

@@ -19,8 +19,8 @@
 #include <numbers>
 
 #include "engine/effects/effects.hpp"
-#include "engine/geometry.hpp"
-#include "engine/turgor.hpp"
+#include "engine/core/geometry.hpp"
+#include "engine/core/turgor.hpp"
 
 namespace cellsim::effects {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "engine/effects/effects.hpp"
 #include "engine/effects/lennard_jones.hpp"
-#include "engine/worker_pool.hpp"
+#include "engine/core/worker_pool.hpp"
 
 namespace cellsim::effects {
 namespace {

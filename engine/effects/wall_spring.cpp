@@ -63,7 +63,7 @@ public:
                 w.fy[k1] -= fy;
             }
         }
-        world.wall_elastic_energy_J = energy;
+        world.wall_elastic_energy_J += energy;
     }
     StepLimit stepLimit(const World& world) const override {
         // Highest axial mode of a ring chain: omega_max = 2 sqrt(k_tangent / m_w); leapfrog needs omega dt < 2,

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/diagnostics.hpp"
-#include "engine/health.hpp"
-#include "engine/output/atomic_file.hpp"
-#include "engine/protocol.hpp"
-#include "engine/simulation.hpp"
+#include "engine/core/diagnostics.hpp"
+#include "engine/run/health.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/run/protocol.hpp"
+#include "engine/step/simulation.hpp"
 
 namespace cellsim {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/output/atomic_file.hpp"
+#include "engine/core/atomic_file.hpp"
 
 namespace cellsim {
 namespace {

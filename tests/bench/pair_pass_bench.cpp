@@ -9,9 +9,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/fluid_pair_pass.hpp"
-#include "engine/neighbour_search.hpp"
-#include "engine/world.hpp"
+#include "engine/effects/fluid_pair_terms.hpp"
+#include "engine/step/fluid_pair_pass.hpp"
+#include "engine/step/neighbour_search.hpp"
+#include "engine/core/world.hpp"
 
 namespace {
 
@@ -19,7 +20,7 @@ using namespace cellsim;
 
 constexpr double kSpacing_m = 1.4e-6;
 
-// A disc of `radius` spacings, row by row as engine/setup.cpp lays out the lattice, every particle moved by up
+// A disc of `radius` spacings, row by row as engine/scene/setup.cpp lays out the lattice, every particle moved by up
 // to 0.2 spacings; velocities, densities and pressure terms vary per particle (deterministic).
 struct Disc {
     World world;

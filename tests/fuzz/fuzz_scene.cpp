@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/input_error.hpp"
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/step/simulation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/input_error.hpp"
-#include "engine/runner.hpp"
-#include "engine/scene.hpp"
-#include "engine/state_archive.hpp"
-#include "engine/state_file.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/core/state_archive.hpp"
+#include "engine/run/state_file.hpp"
 #include "tests/fuzz/fuzz_scene_text.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

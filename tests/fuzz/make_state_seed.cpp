@@ -1,8 +1,8 @@
 // Writes a valid state file of the fuzzer's small scene (after 300 steps), the seed of the state corpus.
 #include <cstdio>
 
-#include "engine/runner.hpp"
-#include "engine/scene.hpp"
+#include "engine/run/runner.hpp"
+#include "engine/scene/scene.hpp"
 #include "tests/fuzz/fuzz_scene_text.hpp"
 
 int main(int argc, char** argv) {

@@ -8,17 +8,8 @@ add_executable(engine_thread_stress test_main.cpp test_engine_thread.cpp test_en
 target_link_libraries(engine_thread_stress PRIVATE cellsim_engine_thread cellsim_engine doctest::doctest)
 target_compile_definitions(engine_thread_stress PRIVATE CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 
-# ThreadSanitizer (cmake -DCELLSIM_TSAN=ON): instrument the test, the engine thread library and the engine.
-option(CELLSIM_TSAN "Build engine_thread_stress, cellsim_engine_thread and cellsim_engine with -fsanitize=thread" OFF)
-# The engine has no threads of its own, but its code writes the Snapshot vectors that the test thread then
-# reads through the triple buffer; instrumenting it lets TSan see both sides of that hand-off.
+# Under CELLSIM_TSAN (top-level option) every target is instrumented; a race fails the test at once.
 if(CELLSIM_TSAN)
-  foreach(target engine_thread_stress cellsim_engine_thread cellsim_engine)
-    target_compile_options(${target} PRIVATE -fsanitize=thread -g)
-  endforeach()
-  target_link_options(engine_thread_stress PRIVATE -fsanitize=thread)
-  # Anything else that links the instrumented engine (cellsim, engine_tests) needs the runtime too.
-  target_link_options(cellsim_engine INTERFACE -fsanitize=thread)
   doctest_discover_tests(engine_thread_stress PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
 else()
   doctest_discover_tests(engine_thread_stress)

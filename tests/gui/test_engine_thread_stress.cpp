@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "app/engine_thread/engine_thread.hpp"
-#include "engine/effect.hpp"
+#include "engine/effects/effect.hpp"
 
 using namespace cellsim::app;
 using namespace std::chrono_literals;

@@ -1,0 +1,96 @@
+#include "engine/core/diagnostics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "engine/core/geometry.hpp"
+#include "engine/core/turgor.hpp"
+
+namespace cellsim {
+
+Measurements measure(const World& world) {
+    Measurements m;
+    m.step = world.step;
+    m.time_s = world.time_s;
+    const auto& f = world.fluid;
+    const auto& w = world.wall;
+
+    m.turgor_Pa = interiorTurgor(world);
+    double pv = 0, v = 0, ke = 0, mass = 0, vmax2 = 0;
+    m.density_ratio_min = f.size() ? 1e300 : 1.0;
+    m.density_ratio_max = f.size() ? -1e300 : 1.0;
+    for (std::size_t a = 0; a < f.size(); ++a) {
+        const double vol = f.mass[a] / f.rho_pred[a];
+        pv += vol * f.pressure[a];
+        v += vol;
+        const double v2 = f.vx[a] * f.vx[a] + f.vy[a] * f.vy[a];
+        ke += 0.5 * f.mass[a] * v2;
+        vmax2 = std::max(vmax2, v2);
+        mass += f.mass[a];
+        const double ratio = f.rho[a] / world.rest_density_kg_m3;
+        m.density_ratio_min = std::min(m.density_ratio_min, ratio);
+        m.density_ratio_max = std::max(m.density_ratio_max, ratio);
+        if (!std::isfinite(f.x[a]) || !std::isfinite(f.y[a]) || !std::isfinite(f.vx[a]) || !std::isfinite(f.vy[a]) ||
+            !std::isfinite(f.rho[a]))
+            m.finite = false;
+    }
+    m.turgor_all_Pa = v > 0 ? pv / v : 0;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+        const double v2 = w.vx[k] * w.vx[k] + w.vy[k] * w.vy[k];
+        ke += 0.5 * w.bead_mass_kg * v2;
+        vmax2 = std::max(vmax2, v2);
+        if (!std::isfinite(w.x[k]) || !std::isfinite(w.y[k]) || !std::isfinite(w.vx[k]) || !std::isfinite(w.vy[k]))
+            m.finite = false;
+    }
+    // X counts water only (MODEL §6.2); the water balance uses the whole fluid mass, which the declaration of
+    // dry solids does not change.
+    m.mass_kg = mass;
+    for (double sm : f.solid_mass) m.mass_kg -= sm;
+    m.kinetic_J = ke;
+    m.max_speed_m_s = std::sqrt(vmax2);
+    m.wall_elastic_J = world.wall_elastic_energy_J;
+    m.osmotic_Pa = world.osmotic_potential_Pa;
+    m.external_Pa = world.external_potential_Pa;
+    m.potential_gap_Pa = world.water_potential_gap_Pa;
+    if (mass > 0)
+        m.water_balance_rel = std::abs((mass - world.initial_fluid_mass_kg) - world.integrated_flux_kg) / mass;
+
+    if (w.size() >= 3 && m.finite) {
+        const Polygon poly{w.x, w.y};
+        m.area_m2 = std::abs(signedArea(poly));
+        m.perimeter_m = perimeter(poly);
+        m.hull_perimeter_m = hullPerimeter(poly);
+        m.d_feret_m = feretDiameter(poly);
+        m.d_eq_m = std::sqrt(4 * m.area_m2 / std::numbers::pi);
+        const EllipseAxes e = ellipseAxes(poly);
+        m.major_m = e.major_m;
+        m.minor_m = e.minor_m;
+        m.circularity = 4 * std::numbers::pi * m.area_m2 / (m.perimeter_m * m.perimeter_m);
+        if (e.major_m > 0) {
+            m.roundness = 4 * m.area_m2 / (std::numbers::pi * e.major_m * e.major_m);
+            m.compactness = m.d_eq_m / e.major_m;
+        }
+        if (e.minor_m > 0) m.elongation = e.major_m / e.minor_m;
+
+        double rest = 0, tension = 0;
+        for (std::size_t k = 0; k < w.size(); ++k) {
+            const std::size_t k1 = (k + 1 == w.size()) ? 0 : k + 1;
+            rest += w.rest_length_m[k];
+            const double l = std::hypot(w.x[k1] - w.x[k], w.y[k1] - w.y[k]);
+            m.max_bond_stretch = std::max(m.max_bond_stretch, l / w.rest_length_m[k]);
+            if (k < w.tension_N.size()) tension += w.tension_N[k];
+        }
+        m.hoop_strain = m.perimeter_m / rest - 1;
+        m.mean_tension_N = tension / static_cast<double>(w.size());
+        const double radius = std::sqrt(m.area_m2 / std::numbers::pi);
+        m.young_laplace_Pa = m.mean_tension_N / (radius * world.height_m);
+
+        for (std::size_t a = 0; a < f.size(); ++a)
+            if (!pointInPolygon(poly, f.x[a], f.y[a])) ++m.fluid_outside;
+        m.wall_self_intersects = selfIntersects(poly);
+    }
+    return m;
+}
+
+}  // namespace cellsim

@@ -1,0 +1,146 @@
+#include "engine/run/health.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "engine/core/geometry.hpp"
+
+namespace cellsim {
+
+const char* monitorName(Monitor m) {
+    switch (m) {
+    case Monitor::Finite: return "finite";
+    case Monitor::Speed: return "speed";
+    case Monitor::DensityLow: return "density_low";
+    case Monitor::DensityHigh: return "density_high";
+    case Monitor::BondStretch: return "bond_stretch";
+    case Monitor::SelfIntersection: return "wall_self_intersection";
+    case Monitor::FluidOutside: return "fluid_outside";
+    case Monitor::WaterBalance: return "water_balance";
+    case Monitor::Count: break;
+    }
+    return "?";
+}
+
+HealthLimits HealthLimits::fromTable(const ParamSet& t, double c0) {
+    HealthLimits l;
+    l.max_mach = t.real("max_mach");
+    l.density_ratio_min = t.real("density_ratio_min");
+    l.density_ratio_max = t.real("density_ratio_max");
+    l.max_bond_stretch = t.real("max_bond_stretch");
+    l.max_water_balance = t.real("max_water_balance");
+    l.sound_speed_m_s = c0;
+    return l;
+}
+
+namespace {
+
+std::string listOf(const std::vector<std::uint32_t>& v, const char* kind) {
+    std::ostringstream o;
+    o << v.size() << " " << kind << (v.size() == 1 ? "" : "s") << " (";
+    for (std::size_t i = 0; i < std::min<std::size_t>(v.size(), 8); ++i) o << (i ? ", " : "") << v[i];
+    if (v.size() > 8) o << ", ...";
+    o << ")";
+    return o.str();
+}
+
+}  // namespace
+
+HealthReport checkHealth(const World& world, const Measurements& m, const HealthLimits& lim) {
+    HealthReport r;
+    const auto& f = world.fluid;
+    const auto& w = world.wall;
+    r.margin[static_cast<int>(Monitor::Finite)] = m.finite ? 0.0 : 1.0;
+    r.margin[static_cast<int>(Monitor::Speed)] = m.max_speed_m_s / (lim.max_mach * lim.sound_speed_m_s);
+    // Density band: margin 1 at the band's edge, 0 at rho0.
+    r.margin[static_cast<int>(Monitor::DensityLow)] =
+        f.size() ? std::max(0.0, (1.0 - m.density_ratio_min) / (1.0 - lim.density_ratio_min)) : 0.0;
+    r.margin[static_cast<int>(Monitor::DensityHigh)] =
+        f.size() ? std::max(0.0, (m.density_ratio_max - 1.0) / (lim.density_ratio_max - 1.0)) : 0.0;
+    r.margin[static_cast<int>(Monitor::BondStretch)] =
+        w.size() ? std::max(0.0, (m.max_bond_stretch - 1.0) / (lim.max_bond_stretch - 1.0)) : 0.0;
+    r.margin[static_cast<int>(Monitor::SelfIntersection)] = m.wall_self_intersects ? 1.0 : 0.0;
+    r.margin[static_cast<int>(Monitor::FluidOutside)] = f.size() ? static_cast<double>(m.fluid_outside) : 0.0;
+    r.margin[static_cast<int>(Monitor::WaterBalance)] =
+        lim.max_water_balance > 0 ? m.water_balance_rel / lim.max_water_balance : 0.0;
+
+    // The first failing monitor, in the order of the enum (non-finite first: it explains the others).
+    int failed = -1;
+    for (int i = 0; i < kMonitorCount && failed < 0; ++i) {
+        const bool bad = (i == static_cast<int>(Monitor::Finite) || i == static_cast<int>(Monitor::SelfIntersection) ||
+                          i == static_cast<int>(Monitor::FluidOutside))
+                             ? r.margin[static_cast<std::size_t>(i)] > 0
+                             : !(r.margin[static_cast<std::size_t>(i)] <= 1.0);  // NaN fails too
+        if (bad) failed = i;
+    }
+    if (failed < 0) return r;
+    r.ok = false;
+    r.failed = static_cast<Monitor>(failed);
+
+    // Collect the offending particles.
+    const double vlim = lim.max_mach * lim.sound_speed_m_s;
+    const Polygon poly{w.x, w.y};
+    for (std::uint32_t a = 0; a < f.size(); ++a) {
+        const double v = std::hypot(f.vx[a], f.vy[a]);
+        const double ratio = f.rho[a] / world.rest_density_kg_m3;
+        bool bad = false;
+        switch (r.failed) {
+        case Monitor::Finite:
+            bad = !std::isfinite(f.x[a]) || !std::isfinite(f.y[a]) || !std::isfinite(v) || !std::isfinite(f.rho[a]);
+            break;
+        case Monitor::Speed: bad = !(v <= vlim); break;
+        case Monitor::DensityLow: bad = !(ratio >= lim.density_ratio_min); break;
+        case Monitor::DensityHigh: bad = !(ratio <= lim.density_ratio_max); break;
+        case Monitor::FluidOutside: bad = w.size() >= 3 && !pointInPolygon(poly, f.x[a], f.y[a]); break;
+        default: break;
+        }
+        if (bad) r.fluid.push_back(a);
+    }
+    const std::size_t nw = w.size();
+    for (std::uint32_t k = 0; k < nw; ++k) {
+        const std::size_t k1 = (k + 1 == nw) ? 0 : k + 1;
+        bool bad = false;
+        switch (r.failed) {
+        case Monitor::Finite: bad = !std::isfinite(w.x[k]) || !std::isfinite(w.y[k]) || !std::isfinite(w.vx[k]); break;
+        case Monitor::Speed: bad = !(std::hypot(w.vx[k], w.vy[k]) <= vlim); break;
+        case Monitor::BondStretch:
+            bad = !(std::hypot(w.x[k1] - w.x[k], w.y[k1] - w.y[k]) <= lim.max_bond_stretch * w.rest_length_m[k]);
+            break;
+        case Monitor::SelfIntersection:  // beads whose element crosses a non-adjacent one
+            for (std::size_t j = 0; j < nw && !bad; ++j)
+                if (j != k && (j + 1) % nw != k && j != k1) bad = edgesCross(poly, k, j);
+            break;
+        default: break;
+        }
+        if (bad) r.wall.push_back(k);
+    }
+    std::ostringstream o;
+    o.precision(4);
+    o << "health check '" << monitorName(r.failed) << "' failed at step " << m.step << ", t = " << m.time_s << " s: ";
+    switch (r.failed) {
+    case Monitor::Finite: o << "non-finite position, velocity or density"; break;
+    case Monitor::Speed: o << "speed " << m.max_speed_m_s << " m/s exceeds " << vlim << " m/s (" << lim.max_mach << " c0)"; break;
+    case Monitor::DensityLow: o << "rho/rho0 = " << m.density_ratio_min << " below " << lim.density_ratio_min; break;
+    case Monitor::DensityHigh: o << "rho/rho0 = " << m.density_ratio_max << " above " << lim.density_ratio_max; break;
+    case Monitor::BondStretch: o << "wall element stretched to l/l0 = " << m.max_bond_stretch << " (limit " << lim.max_bond_stretch << ")"; break;
+    case Monitor::SelfIntersection: o << "the wall polygon crosses itself"; break;
+    case Monitor::FluidOutside: o << m.fluid_outside << " fluid particles outside the wall polygon"; break;
+    case Monitor::WaterBalance: o << "water balance " << m.water_balance_rel << " exceeds " << lim.max_water_balance; break;
+    case Monitor::Count: break;
+    }
+    if (!r.fluid.empty()) o << "; fluid: " << listOf(r.fluid, "particle");
+    if (!r.wall.empty()) o << "; wall: " << listOf(r.wall, "bead");
+    r.message = o.str();
+    return r;
+}
+
+void HealthRecord::add(const HealthReport& r) {
+    for (int i = 0; i < kMonitorCount; ++i) {
+        const double v = r.margin[static_cast<std::size_t>(i)];
+        if (std::isnan(v) || v > worst[static_cast<std::size_t>(i)]) worst[static_cast<std::size_t>(i)] = std::isnan(v) ? INFINITY : v;
+    }
+    ++checks;
+}
+
+}  // namespace cellsim
