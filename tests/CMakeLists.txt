@@ -26,6 +26,9 @@ doctest_discover_tests(hard_tests PROPERTIES LABELS hard)
 # The engine's layers include only downwards, the renderer only the snapshot (docs/architecture.md).
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR})
 
+# cmake --install: the installed binary finds its scenes and reference data beside it.
+add_test(NAME "install: an installed binary finds its scenes" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR})
+
 add_subdirectory(output)
 add_subdirectory(accuracy)
 add_subdirectory(bench)
