@@ -1,11 +1,20 @@
 # The thin command-line front end. With CELLSIM_WITH_GL=OFF it still offers the headless physics commands.
-set(CELLSIM_APP_SOURCES main.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp scene_paths.cpp progress.cpp)
+set(CELLSIM_APP_SOURCES main.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp
+  cmd_validate.cpp validation_page.cpp machine_info.cpp scene_paths.cpp progress.cpp)
 if(CELLSIM_WITH_GL)
   list(APPEND CELLSIM_APP_SOURCES cmd_render.cpp frame_export.cpp main_job.cpp)
 endif()
 add_executable(cellsim ${CELLSIM_APP_SOURCES})
 target_link_libraries(cellsim PRIVATE cellsim_engine CLI11::CLI11)
 target_compile_definitions(cellsim PRIVATE CELLSIM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The commit the binary is built from, for benchmark records (machine_info.cpp): checked at every build.
+add_custom_target(cellsim_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_commit.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_commit.hpp
+  COMMENT "Recording the source commit")
+add_dependencies(cellsim cellsim_build_commit)
+target_include_directories(cellsim PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 if(CELLSIM_WITH_GL)
   target_link_libraries(cellsim PRIVATE cellsim_render)
   target_compile_definitions(cellsim PRIVATE CELLSIM_HAVE_RENDER)

@@ -1,6 +1,7 @@
 // cellsim bench throughput: the full cell step (every default effect of fresh_cell, neighbour rebuilds
 // included) at several resolutions; particle-steps per second, ns per fluid pair, and the share of each phase.
-// Timings are printed and written, never asserted (they depend on the machine and its load).
+// Timings are printed and written, never asserted (they depend on the machine and its load). With --results the
+// run is also kept as <DIR>/<machine>/throughput.csv, each row naming the CPU, core count, date and commit.
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/machine_info.hpp"
 #include "app/scene_paths.hpp"
 #include "engine/input_error.hpp"
 #include "engine/output/atomic_file.hpp"
@@ -87,14 +89,33 @@ Result measure(int n_fluid, int threads, std::uint64_t steps) {
     return r;
 }
 
-int throughput(bool quick, int repeat, const std::string& out) {
+fs::path createDirectory(const std::string& option, const fs::path& dir) {
     std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out)) throw InputError("--out " + out + ": cannot create directory");
-    std::ostringstream csv;
-    csv << "n_fluid,threads,particle_steps_per_s,ns_per_pair,steps,wall_s,fluid_pairs,speedup";
-    for (int p = 0; p < kPhaseCount; ++p) csv << ",share_" << phaseName(static_cast<Phase>(p));
-    csv << ",share_pair_pass,worker_lane_share\n";
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) throw InputError(option + " " + dir.string() + ": cannot create directory");
+    return dir;
+}
+
+struct ThroughputArgs {
+    bool quick = false;
+    int repeat = 1;
+    std::string out, results, machine;
+};
+
+int throughput(const ThroughputArgs& a) {
+    // Both directories are made before the first timed run, so a bad path costs no benchmark time.
+    const MachineInfo machine = currentMachine();
+    const fs::path out_dir = a.out.empty() ? fs::path() : createDirectory("--out", a.out);
+    const fs::path results_dir =
+        a.results.empty() ? fs::path()
+                          : createDirectory("--results", fs::path(a.results) /
+                                                             (a.machine.empty() ? machineDirectoryName(machine) : a.machine));
+    const bool quick = a.quick;
+    const int repeat = a.repeat;
+    std::ostringstream header, csv;  // csv: the rows
+    header << "n_fluid,threads,particle_steps_per_s,ns_per_pair,steps,wall_s,fluid_pairs,speedup";
+    for (int p = 0; p < kPhaseCount; ++p) header << ",share_" << phaseName(static_cast<Phase>(p));
+    header << ",share_pair_pass,worker_lane_share";
     if (repeat > 1)
         std::printf("best of %d runs per row, 1 and 2 threads alternated (a single run scatters with the load)\n",
                     repeat);
@@ -144,8 +165,23 @@ int throughput(bool quick, int repeat, const std::string& out) {
             }
         }
     }
-    writeFileAtomic((fs::path(out) / "throughput.csv").string(), csv.str());
-    std::printf("wrote %s\n", (fs::path(out) / "throughput.csv").c_str());
+    if (!out_dir.empty()) {
+        const std::string path = (out_dir / "throughput.csv").string();
+        writeFileAtomic(path, header.str() + "\n" + csv.str());
+        std::printf("wrote %s\n", path.c_str());
+    }
+    if (!results_dir.empty()) {
+        // The machine's columns first, the same on every row, so each row stands alone when files are joined.
+        const std::string prefix = csvField(results_dir.filename().string()) + "," + csvField(machine.cpu_model) + "," +
+                                   std::to_string(machine.logical_cpus) + "," + machine.date_utc + "," +
+                                   csvField(machine.commit) + ",";
+        std::string text = "machine,cpu_model,logical_cpus,date_utc,commit," + header.str() + "\n";
+        std::istringstream rows(csv.str());
+        for (std::string row; std::getline(rows, row);) text += prefix + row + "\n";
+        const std::string path = (results_dir / "throughput.csv").string();
+        writeFileAtomic(path, text);
+        std::printf("wrote %s\n", path.c_str());
+    }
     return 0;
 }
 
@@ -155,19 +191,34 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     CLI::App* bench = app.add_subcommand("bench", "benchmarks: throughput (cost of a step), accuracy (against cost)");
     bench->require_subcommand(1);
     const std::function<int()> accuracy = addBenchAccuracyCommand(*bench);
-    auto quick = std::make_shared<bool>(false);
-    auto repeat = std::make_shared<int>(1);
-    auto out = std::make_shared<std::string>();
+    auto args = std::make_shared<ThroughputArgs>();
     CLI::App* tp = bench->add_subcommand("throughput", "full cell step at N_f = 500, 2000, 8000: particle-steps per second");
-    tp->add_flag("--quick", *quick, "two short points (CI)");
-    tp->add_option("--repeat", *repeat, "runs per row, the fastest kept (1 and 2 threads alternated)")
+    tp->add_flag("--quick", args->quick, "two short points (CI)");
+    tp->add_option("--repeat", args->repeat, "runs per row, the fastest kept (1 and 2 threads alternated)")
         ->capture_default_str()
         ->check(CLI::Range(1, 100));
-    tp->add_option("--out", *out, "output directory (throughput.csv)")->required();
-    return [tp, quick, repeat, out, accuracy]() -> int {
+    auto* out = tp->add_option("--out", args->out, "output directory (throughput.csv)");
+    auto* results = tp->add_option("--results", args->results,
+                                   "results folder: writes DIR/<machine>/throughput.csv with the CPU, core count, "
+                                   "date and commit on every row (docs/performance.md)");
+    tp->add_option("--machine", args->machine,
+                   "the machine's folder name under --results (default: CPU model and core count, e.g. amd-epyc-2cpu)")
+        ->needs(results)
+        ->check(CLI::Validator(
+            [](std::string& name) -> std::string {
+                const bool plain = !name.empty() && name != "." && name != ".." &&
+                                   name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
+                                       std::string::npos;
+                return plain ? std::string() : "expected a folder name of letters, digits, '.', '_' or '-'";
+            },
+            "NAME"));
+    tp->callback([out, results]() {
+        if (out->count() == 0 && results->count() == 0) throw CLI::RequiredError("--out or --results");
+    });
+    return [tp, args, accuracy]() -> int {
         if (!tp->parsed()) return accuracy();
         try {
-            return throughput(*quick, *repeat, *out);
+            return throughput(*args);
         } catch (const InputError& e) {
             std::cerr << "cellsim bench: error: " << e.what() << "\n";
             return 2;

@@ -1,5 +1,5 @@
 #pragma once
-// One function per subcommand; each returns the process exit status (0 ok, 2 bad input, 3 run unstable).
+// One function per subcommand; each returns the process exit status (0 ok, 1 a check failed, 2 bad input, 3 run unstable).
 #include <CLI/CLI.hpp>
 #include <functional>
 
@@ -13,6 +13,7 @@ std::function<int()> addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 std::function<int()> addSweepStateCommand(CLI::App& app);  // cmd_sweep.cpp
 std::function<int()> addBenchCommand(CLI::App& app);       // cmd_bench.cpp
 std::function<int()> addBenchAccuracyCommand(CLI::App& bench);  // cmd_bench_accuracy.cpp (a `bench` subcommand)
+std::function<int()> addValidateCommand(CLI::App& app);    // cmd_validate.cpp
 #ifdef CELLSIM_HAVE_RENDER
 // `cellsim` with no arguments and no display (main_job.cpp): the default scene to ./cellsim-out/.
 int runMainJob(const std::string& scene_name, const std::string& out_dir);

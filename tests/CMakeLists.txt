@@ -23,6 +23,12 @@ target_compile_definitions(hard_tests PRIVATE
 add_dependencies(hard_tests cellsim)
 doctest_discover_tests(hard_tests PROPERTIES LABELS hard)
 
+# docs/validation.md is the page `cellsim validate` writes: a fresh run of its scenes must give every number on it
+# (within 0.1 % or one unit of the last printed digit); regenerate it with `cellsim validate --out docs`.
+add_test(NAME validation_page
+  COMMAND cellsim validate --out ${CMAKE_CURRENT_BINARY_DIR}/validation_page
+          --check ${PROJECT_SOURCE_DIR}/docs/validation.md)
+
 add_subdirectory(output)
 add_subdirectory(accuracy)
 add_subdirectory(bench)

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <numbers>
+#include <regex>
+#include <thread>
 #include <sys/wait.h>
 
 #include "engine/input_error.hpp"
@@ -366,10 +368,27 @@ TEST_CASE("cellsim bench throughput --quick: one row per point and thread count,
     namespace fs = std::filesystem;
     const fs::path out = fs::path(CELLSIM_TEST_OUTPUT_DIR) / "bench_throughput_quick";
     fs::remove_all(out);
-    REQUIRE(runCli("bench throughput --quick --repeat 2 --out " + out.string() + " > " + out.string() + ".log 2>&1") ==
-            0);
+    const fs::path results = out / "results";
+    REQUIRE(runCli("bench throughput --quick --repeat 2 --out " + out.string() + " --results " + results.string() +
+                   " --machine test-box > " + out.string() + ".log 2>&1") == 0);
     const CsvTable t = readCsv((out / "throughput.csv").string());
     REQUIRE(t.rows.size() == 4);
+    {  // --results: the same rows under the machine's folder, each led by the machine's columns
+        const CsvTable k = readCsv((results / "test-box" / "throughput.csv").string());
+        REQUIRE(k.rows.size() == 4);
+        REQUIRE(k.header.size() == t.header.size() + 5);
+        CHECK(std::vector<std::string>(k.header.begin(), k.header.begin() + 5) ==
+              std::vector<std::string>{"machine", "cpu_model", "logical_cpus", "date_utc", "commit"});
+        for (std::size_t r = 0; r < 4; ++r) {
+            CAPTURE(r);
+            CHECK(k.text[r][0] == "test-box");
+            CHECK(!k.text[r][1].empty());
+            CHECK(k.rows[r][2] == std::thread::hardware_concurrency());
+            CHECK(std::regex_match(k.text[r][3], std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")));
+            CHECK(!k.text[r][4].empty());
+            for (std::size_t c = 0; c < t.header.size(); ++c) CHECK(k.text[r][c + 5] == t.text[r][c]);
+        }
+    }
     auto at = [&](std::size_t r, const char* c) {
         REQUIRE(t.column(c) >= 0);
         return t.rows[r][static_cast<std::size_t>(t.column(c))];
