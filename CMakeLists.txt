@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# No fused multiply-add contraction: results must not depend on the compiler's choice (determinism, issue 7).
+# No fused multiply-add contraction: results must not depend on the compiler's choice (docs/determinism.md).
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 option(CELLSIM_NATIVE "Optimise for the building machine's CPU (-march=native): about 25 % faster here" ON)

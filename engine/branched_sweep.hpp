@@ -9,7 +9,7 @@
 // sample holds the state to the full steady test (or its time limit), and that copy's end is the state's
 // record. The fresh-reference stage, stages that are not sweep states and the last stage end on the path as
 // in an unbranched run (the fresh end fixes the solute and X0). The copies run on `jobs` threads; which
-// thread runs what does not change a bit of the results. docs/performance.md has the measurements and
+// thread runs what does not change a bit of the results. docs/drying.md has the measurements and
 // tests/test_drying.cpp the proof against the unbranched run.
 #include <cstdint>
 #include <functional>

@@ -112,8 +112,7 @@ std::size_t blockRange(const FluidPairBlocks& blocks, const KernelEvaluator& ker
                        std::size_t s0, std::size_t s1) {
     constexpr bool C = Mask & 1, P = Mask & 2, V = Mask & 4;
     // Local copies: a store through out.* could alias a double behind a reference, so the compiler would reload
-    // every pointer and constant at each block (measured: ~20 of ~90 instructions per block); these stay in
-    // registers.
+        // every pointer and constant at each block; these stay in registers.
     const KernelEvaluator kernel = kernel_ref;
     const Constants k = k_ref;
     const Inputs in = in_ref;

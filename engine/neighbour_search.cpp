@@ -47,8 +47,8 @@ void NeighbourSearch::serialize(StateArchive& ar, World& world) {
 }
 
 void NeighbourSearch::buildFluidBlocks(World& world) {
-    // Band height 1.25 h (about 1.5 lattice spacings at h = 1.2 Delta): the best of 1.25-3.3 h measured in a
-    // 7845-particle lattice, 2.06 evaluated lanes per pair within 2h (2.09 at 1.67 h, 2.26 at 3.3 h).
+        // Band height 1.25 h (about 1.5 lattice spacings at h = 1.2 Delta): the fewest evaluated lanes per pair
+    // within 2h of the heights tried (docs/performance.md).
     // The reach is the Verlet list's, 2h + skin, so no pair within 2h is missing before the next rebuild.
     constexpr double kBandHeightPerH = 1.25;
     block_builder_.build(fluid_x0_, fluid_y0_, 2.0 * built_h_m_ + skin_m_, kBandHeightPerH * built_h_m_, world.pool,

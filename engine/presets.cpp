@@ -22,11 +22,9 @@ const char* const kDensityEffects[] = {"continuity_density", "shepard_density"};
 
 }  // namespace
 
-// Picked from the Pareto front of `cellsim bench accuracy --out out/accuracy` (docs/accuracy.md: the run of
-// 2026-12-12 18:07 UTC with the threads keeping their halves, 17 runs in 446 s, the other core mostly idle).
-// Each preset's numbers are its own row of that run ("preset" group), measured exactly as applyPreset
-// applies it. Errors in % (absolute values); costs on one core (timings repeat to about +-15 % with the
-// machine's load). The Young-Laplace and hoop-strain
+// Picked from the Pareto front of `cellsim bench accuracy --out out/accuracy` (docs/accuracy.md). Each
+// preset's numbers are its own row of that study ("preset" group), measured exactly as applyPreset applies
+// it. Errors in % (absolute values); costs on one core (timings repeat to about +-15 %). The Young-Laplace and hoop-strain
 // errors scatter by about +-1.5 % from one resolution to the next at N_f <= 500 (the edge settling of MODEL
 // §0.4 P2): the classroom preset's 0.15 % is its measured value, not a bound (N_f = 125 reads 1.4 %).
 const std::vector<Preset>& presets() {

@@ -16,11 +16,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// numerics.threads = 0: two threads from this many fluid particles on. Measured (cellsim bench throughput,
-// docs/performance.md, sixth round): with the cores free 0.92-1.30x / 1.17-1.34x / 1.56-1.84x at N_f = 500 /
-// 2000 / 8000, with both cores busy 0.7-0.8x (median, round 3); a short step (25 us at N_f = 500) loses most
-// when a thread is descheduled, and the machines this runs on are shared (sweeps, the app's UI), so small
-// cells stay on one thread.
+// numerics.threads = 0: two threads from this many fluid particles on. Below it a step is short enough that a
+// descheduled thread (sweeps, the app's UI share the machine) costs more than the split gains
+// (docs/performance.md).
 constexpr std::size_t kAutoThreadsMinFluid = 2000;
 
 int threadsFor(int requested, std::size_t n_fluid) {
@@ -109,9 +107,9 @@ StepBudget Simulation::stepBudget() const {
 }
 
 void Simulation::step() {
-    // The phase and effect timings (the bench's profile, the app's) sample one step in kTimingStride, scaled up:
-    // a clock read costs ~26 ns here and timing every effect of every step took ~1 us of a 31 us step at
-    // N_f = 500 (docs/performance.md). Timing never touches the physics.
+        // The phase and effect timings (the bench's profile, the app's) sample one step in kTimingStride, scaled up:
+    // reading the clock around every effect of every step costs a few per cent of a small step. Timing never
+    // touches the physics.
     constexpr std::uint64_t kTimingStride = 16;
     const bool timed = world_.step % kTimingStride == 0;
     const double weight = static_cast<double>(kTimingStride);

@@ -3,23 +3,18 @@
 namespace cellsim {
 
 namespace {
-// Polls before sleeping in the kernel: about the serial gap between two parallel loops of a step at
-// N_f = 8000 (~100 us), because a futex wake-up on this VM costs tens of microseconds, as much as a whole
-// integrate pass. 1000 polls gave 1.17x at N_f = 8000 on 2 cores, 5000 1.33x, 20000 1.68x (quiet machine,
-// docs/performance.md); the yields in relax() keep the spin from taking a busy machine's core.
+// Polls before sleeping in the kernel: about the serial gap between two parallel loops of a large step, because
+// a futex wake-up can cost as much as a whole per-particle loop (docs/performance.md); the yields in relax()
+// keep the spin from taking a busy machine's core.
 constexpr int kSpinPolls = 20000;
 
 // Polls the caller waits, after its own lane, for a worker to take the lane meant for it before running it
-// itself (about 10 us here: pauses of 19 ns). A lane that always goes to the
-// same thread keeps its particles' cache lines on that core from one loop to the next; when the caller took
-// whichever lane it reached first, the halves of the arrays changed cores between loops and two threads ran
-// slower than one at N_f = 8000 (docs/performance.md, fourth round).
+// itself. A lane that always goes to the same thread keeps its particles' cache lines on that core from one
+// loop to the next (docs/performance.md).
 constexpr int kStealPolls = 512;
 
-// Polls that only pause before the spin starts yielding (~40 us): longer than any serial gap inside a step
-// (the longest, the wall's forces, ~6 us at N_f = 8000). A yield is a system call, ~1.2 us on this VM, and
-// slowed the thread on the other core too: a region of seven streamed arrays took 7.2 us with a yield every
-// 64 polls from the start and 6.0 us with this many pure polls first (docs/performance.md, sixth round).
+// Polls that only pause before the spin starts yielding: longer than any serial gap inside a step, since a
+// yield is a system call that also slows the thread working on the other core.
 constexpr int kPurePolls = 2048;
 
 // One poll of a spin: a pause, and past kPurePolls every 64th poll a yield, so that on a busy machine a

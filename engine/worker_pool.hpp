@@ -72,7 +72,7 @@ public:
     // count: the two halves [0, n/2) and [n/2, n) (each on the thread that owns it, forHalves, so the caller
     // does not pull the worker's half into its cache: on its next write the worker would have to take every
     // such line back, docs/performance.md), each half as four interleaved partial sums (a sum in one chain
-    // waits an addition's latency per term: 8 us for 8000 masses).
+    // waits an addition's latency per term).
     template <class Acc, class Term>
     static Acc sumHalves(WorkerPool* pool, std::size_t n, Term&& term) {
         std::array<Acc, 2> half{};

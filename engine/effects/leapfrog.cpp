@@ -13,7 +13,7 @@ namespace {
 // The fluid's loops over [a0, a1), on raw arrays that cannot overlap (__restrict): in a lambda over the
 // FluidState vectors GCC reloads every array pointer after each store and vectorises neither loop (12 arrays
 // are more than its runtime alias checks cover); as functions on restrict pointers both vectorise, element by
-// element, so the bits are the same (integrate 22 -> 6.5 us at N_f = 8000, docs/performance.md).
+// element, so the bits are the same as a scalar loop's.
 void predictFluid(std::size_t a0, std::size_t a1, double half, const double* __restrict vx,
                   const double* __restrict vy, const double* __restrict rho, const double* __restrict ax_prev,
                   const double* __restrict ay_prev, const double* __restrict drho_prev, double* __restrict vx_pred,

@@ -1,4 +1,4 @@
-// Google Benchmark of the fused fluid pair pass alone (docs/performance.md, third round): the pass over
+// Google Benchmark of the fused fluid pair pass alone (docs/performance.md): the pass over
 // blocks of four (what the stepper runs) against the scalar path over the stored active pairs (what an effect
 // run on its own uses), on a jittered square lattice disc at h = 1.2 Delta with the fresh cell's spacing.
 // Reports s_per_pair, the wall time per pair within 2h (printed with an SI prefix: 4.5n = 4.5 ns). Not a
