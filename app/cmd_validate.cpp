@@ -43,8 +43,9 @@ int validate(const ValidateArgs& a) {
     for (const char* name : {"fresh_cell", "hoop_validation"}) {
         std::fprintf(stderr, "cellsim validate: running %s to its steady state\n", name);
         runs.push_back(runValidationScene(loadScene(resolveScene(name))));
-        if (!runs.back().finite) {
-            std::fprintf(stderr, "cellsim validate: %s went non-finite; no page written\n", name);
+                if (!runs.back().finite || runs.back().stages.empty()) {
+            std::fprintf(stderr, "cellsim validate: %s %s; no page written\n", name,
+                         runs.back().finite ? "recorded no stage" : "went non-finite");
             return 3;
         }
     }
