@@ -29,6 +29,12 @@ add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_l
 # cmake --install: the installed binary finds its scenes and reference data beside it.
 add_test(NAME "install: an installed binary finds its scenes" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR})
 
+# docs/validation.md is the page `cellsim validate` writes: a fresh run of its scenes must give every number on it
+# (within 0.1 % or one unit of the last printed digit); regenerate it with `cellsim validate --out docs`.
+add_test(NAME validation_page
+  COMMAND cellsim validate --out ${CMAKE_CURRENT_BINARY_DIR}/validation_page
+          --check ${PROJECT_SOURCE_DIR}/docs/validation.md)
+
 add_subdirectory(output)
 add_subdirectory(accuracy)
 add_subdirectory(bench)
