@@ -17,8 +17,10 @@
 #include "engine/simulation.hpp"
 #include "engine/sweep.hpp"
 #include "test_support.hpp"
+#include "si_approx.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 
 namespace {
 
@@ -79,16 +81,39 @@ TEST_CASE("shepard_density: a uniform lattice keeps rho0 at every particle, edge
     // Plain summation carries the kernel's partition-of-unity error inside (sum W Delta^2 = 1.0083 at
     // h = 1.2 Delta, MODEL §4.4.2) and the truncation at a free edge (MODEL §2.7: 0.5-0.7 rho0 at the curved
     // edge of the cell; on this lattice 0.79 on a straight side and 0.62 at a corner).
-    CHECK(plainSummation(w, centre) / kRho0 == doctest::Approx(1.0083).epsilon(1e-4));
+    CHECK(plainSummation(w, centre) / kRho0 == rel(1.0083, 1e-4));
     CHECK(plainSummation(w, edge) / kRho0 < 0.85);
     CHECK(plainSummation(w, corner) / kRho0 < 0.7);
     shepardPass(w);
     // The normalisation divides the same lattice sum out of numerator and denominator: with rho_b = rho0
     // the result is rho0 up to rounding, so 1e-12 (not the 0.8 % partition error) is the tolerance.
     for (std::size_t a = 0; a < w.fluid.size(); ++a) {
-        REQUIRE(w.fluid.rho_pred[a] == doctest::Approx(kRho0).epsilon(1e-12));
-        REQUIRE(w.fluid.rho[a] == doctest::Approx(kRho0).epsilon(1e-12));
+        REQUIRE(w.fluid.rho_pred[a] == rel(kRho0, 1e-12));
+        REQUIRE(w.fluid.rho[a] == rel(kRho0, 1e-12));
     }
+    // A uniform field is a fixed point of any weighted mean, so a pass that does nothing passes the above; a
+    // single denser particle shows the pass runs: its excess is shared with its neighbours, by hand
+    //   rho_a = sum_b mu_b W_ab / sum_b (mu_b/rho_b) W_ab,  rho_b = rho0 except rho_centre = 1.01 rho0.
+    World p = lattice(15, kSpacing, kRho0);
+    p.fluid.rho_pred[centre] = p.fluid.rho[centre] = 1.01 * kRho0;
+    const std::size_t next = centre + 1;
+    auto byHand = [&](std::size_t a) {
+        double num = 0, den = 0;
+        for (std::size_t b = 0; b < p.fluid.size(); ++b) {
+            const double wab = quarticW(std::hypot(p.fluid.x[a] - p.fluid.x[b], p.fluid.y[a] - p.fluid.y[b]),
+                                        p.smoothing_length_m);
+            num += p.fluid.mass[b] / kH * wab;
+            den += p.fluid.mass[b] / kH / p.fluid.rho_pred[b] * wab;
+        }
+        return num / den;
+    };
+    const double want_centre = byHand(centre), want_next = byHand(next);
+    shepardPass(p);
+    // Relative 1e-12: sums of ~20 terms. A no-op leaves 1010 and 1000 (0.5 % and 0.1 % off these).
+    CHECK(p.fluid.rho_pred[centre] == rel(want_centre));
+    CHECK(p.fluid.rho_pred[next] == rel(want_next));
+    CHECK(want_centre < 1.01 * kRho0 - 1.0);
+    CHECK(want_next > kRho0 + 0.5);
 }
 
 TEST_CASE("shepard_density: three particles against a hand computation") {
@@ -124,10 +149,10 @@ TEST_CASE("shepard_density: three particles against a hand computation") {
     CHECK(std::abs(expected[1] - rho[1]) > 1.0);
     shepardPass(w);
     for (int a = 0; a < 3; ++a) {
-        CHECK(w.fluid.rho_pred[a] == doctest::Approx(expected[a]).epsilon(1e-12));
+        CHECK(w.fluid.rho_pred[a] == rel(expected[a], 1e-12));
         // rho^(n-1/2) moves by the same amount as rho*, so the leapfrog carries the filtered value on.
         const double shift = expected[a] - rho[a];
-        CHECK(w.fluid.rho[a] == doctest::Approx(rho_half[a] + shift).epsilon(1e-12));
+        CHECK(w.fluid.rho[a] == rel(rho_half[a] + shift, 1e-12));
     }
 }
 
@@ -139,7 +164,7 @@ TEST_CASE("shepard_density: a compressed lattice returns rho_b: the pass alone h
     const std::size_t centre = 7 * 15 + 7;
     CHECK(plainSummation(w, centre) / kRho0 > 1.1);
     shepardPass(w);
-    CHECK(w.fluid.rho_pred[centre] == doctest::Approx(kRho0).epsilon(1e-12));
+    CHECK(w.fluid.rho_pred[centre] == rel(kRho0, 1e-12));
 }
 
 TEST_CASE("shepard_density: between passes it is the continuity equation, and the cadence is kept") {
@@ -160,13 +185,24 @@ TEST_CASE("shepard_density: between passes it is the continuity equation, and th
     for (double v : c.fluid.drho) scale = std::max(scale, std::abs(v));
     REQUIRE(scale > 0);
     for (std::size_t a = 0; a < w.fluid.size(); ++a) {
-        CHECK(w.fluid.drho[a] == doctest::Approx(c.fluid.drho[a]).epsilon(1e-14).scale(scale));
+        CHECK(std::abs(w.fluid.drho[a] - c.fluid.drho[a]) <= 1e-14 * scale);  // round-off of the largest rate
         CHECK(w.fluid.rho_pred[a] == rho_before[a]);
     }
     w.step = 40;  // a multiple of 20: the pass runs and mixes the non-uniform densities
     std::fill(w.fluid.drho.begin(), w.fluid.drho.end(), 0.0);
+    // The pass's value at particle 40 by hand: sum_b mu_b W_ab / sum_b (mu_b / rho_b) W_ab over the lattice.
+    double num = 0, den = 0;
+    for (std::size_t b = 0; b < w.fluid.size(); ++b) {
+        const double wab = quarticW(std::hypot(w.fluid.x[40] - w.fluid.x[b], w.fluid.y[40] - w.fluid.y[b]),
+                                    w.smoothing_length_m);
+        num += w.fluid.mass[b] / kH * wab;
+        den += w.fluid.mass[b] / kH / rho_before[b] * wab;
+    }
     shepardPass(w, 20);
-    CHECK(w.fluid.rho_pred[40] != rho_before[40]);
+    // Relative 1e-12: sums of ~20 terms; the densities differ by up to 3 kg/m^3 (0.3 %), so a pass that does
+    // not run, or skips the neighbours' densities, fails.
+    CHECK(std::abs(num / den - rho_before[40]) > 0.1);
+    CHECK(w.fluid.rho_pred[40] == rel(num / den));
     // The summation form skips the continuity rate (the density is held between passes).
     std::fill(w.fluid.drho.begin(), w.fluid.drho.end(), 0.0);
     auto sum = test::makeEffect("shepard_density", {{"interval_steps", 20}, {"form", 1}});
@@ -186,15 +222,15 @@ TEST_CASE("resolution rule: fresh_cell at N_f = 4000 reproduces hard/fine.toml")
     // fine.toml writes its contact constants to three digits: 0.5 % covers that rounding.
     for (const char* key : {"zero_force_distance_m", "cutoff_m", "strength_N"})
         CHECK(s.table("wall_fluid_contact").real(key) ==
-              doctest::Approx(fine.table("wall_fluid_contact").real(key)).epsilon(5e-3));
+              rel(fine.table("wall_fluid_contact").real(key), 5e-3));
     // A repulsive-only scene (r_c = r0, MODEL §4.4.1) stays repulsive-only; k_b scales with the bead count.
     const Scene dry = loadScene(CELLSIM_SCENE_DIR "/water_potential_drying.toml");
     Scene d = dry;
     for (const std::string& o : resolutionOverrides(dry, 2000)) applyOverride(d, o);
     CHECK(d.table("wall_fluid_contact").real("cutoff_m") ==
-          doctest::Approx(d.table("wall_fluid_contact").real("zero_force_distance_m")));
+          rel(d.table("wall_fluid_contact").real("zero_force_distance_m"), 1e-5));
     CHECK(d.table("wall_bending").real("stiffness_N_m_rad") ==
-          doctest::Approx(2.0 * dry.table("wall_bending").real("stiffness_N_m_rad")));
+          rel(2.0 * dry.table("wall_bending").real("stiffness_N_m_rad"), 1e-5));
     CHECK(d.table("geometry").integer("wall_beads") == 200);
 }
 
@@ -282,12 +318,19 @@ TEST_CASE("cellsim bench accuracy --quick: a CSV with the expected columns and t
         CHECK(at(r, "fluid_particles") >= at(r, "fluid_particles_requested"));
         // N_w = 100 sqrt(N_f / 500): 50 and 71 beads.
         CHECK(at(r, "wall_beads") == std::lround(100.0 * std::sqrt(at(r, "fluid_particles_requested") / 500.0)));
-        CHECK(at(r, "dt_s") == doctest::Approx(0.75 * at(r, "dt_limit_s")).epsilon(1e-3));
+        CHECK(at(r, "dt_s") == rel(0.75 * at(r, "dt_limit_s"), 1e-3));
         // The flux law drives the interior turgor to -Pi (docs/validation.md: within 1 % at steady state).
         CHECK(std::abs(at(r, "err_turgor_pct")) < 1.0);
         CHECK(std::isfinite(at(r, "err_hoop_strain_pct")));
         CHECK(at(r, "wall_s_per_sim_us") > 0);
         CHECK(std::isnan(at(r, "err_dried_X_pct")));  // --quick runs the fresh cell only
+        // The values behind the errors: the steady turgor -Pi = 300 kPa (the flux law, 1 %), its error column
+        // computed from it (printed digits: 1e-3 percentage points), and an inflated wall (hoop strain of the
+        // fresh cell 1.2 %, MODEL §7.1; these coarse cells within a third of it: an uninflated wall gives 0).
+        CHECK(at(r, "turgor_Pa") == rel(300e3, 0.01));
+        CHECK(std::abs(at(r, "err_turgor_pct") - 100 * (at(r, "turgor_Pa") / 300e3 - 1)) < 1e-3);
+        CHECK(at(r, "hoop_strain") == rel(0.012, 0.33));
+        CHECK(at(r, "dt_limit_s") > 1e-9);
     }
     // The finer of the two is the reference: the coarse run has an error against it, the reference none.
     CHECK(std::isfinite(at(0, "err_area_vs_finest_pct")));
@@ -379,14 +422,14 @@ TEST_CASE("cellsim bench throughput --quick: one row per point and thread count,
         CAPTURE(r);
         CHECK(at(r, "steps") == steps[r]);
         CHECK(at(r, "threads") == threads[r]);
-        CHECK(at(r, "n_fluid") == doctest::Approx(r < 2 ? 500 : 2000).epsilon(0.02));  // the lattice's count
+        CHECK(at(r, "n_fluid") == rel(r < 2 ? 500 : 2000, 0.02));  // the lattice's count
         // The columns follow from each other (printed to 6 digits, hence 1e-5): N_f steps / wall time, and
         // wall time over steps times active pairs.
         const double wall = at(r, "wall_s");
         REQUIRE(wall > 0);
-        CHECK(at(r, "particle_steps_per_s") == doctest::Approx(at(r, "n_fluid") * steps[r] / wall).epsilon(1e-5));
+        CHECK(at(r, "particle_steps_per_s") == rel(at(r, "n_fluid") * steps[r] / wall, 1e-5));
         CHECK(at(r, "ns_per_pair") ==
-              doctest::Approx(wall / (steps[r] * at(r, "fluid_pairs")) * 1e9).epsilon(1e-5));
+              rel(wall / (steps[r] * at(r, "fluid_pairs")) * 1e9, 1e-5));
         // A square lattice at h = 1.2 Delta has 20 neighbours within 2h (shells at 1, sqrt 2, 2, sqrt 5 Delta):
         // 10 pairs per particle inside, fewer at the edge (the settled fluid is ~1.5 % denser: no new shell).
         CHECK(at(r, "fluid_pairs") / at(r, "n_fluid") > 6);
@@ -395,7 +438,7 @@ TEST_CASE("cellsim bench throughput --quick: one row per point and thread count,
         for (const char* c : {"share_predict", "share_neighbours", "share_density", "share_forces", "share_integrate",
                               "share_transport"})
             shares += at(r, c);
-        CHECK(shares == doctest::Approx(1.0).epsilon(1e-4));  // the phases cover the step
+        CHECK(shares == rel(1.0, 1e-4));  // the phases cover the step
     }
     CHECK(at(0, "speedup") == 1.0);
     // Timings are printed, never asserted; a bad option is refused and writes nothing.

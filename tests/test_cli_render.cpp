@@ -2,10 +2,12 @@
 // figure-3 pair. Runs the real binary, decodes the PNGs it wrote.
 #include <doctest/doctest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,14 +20,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int runCli(const std::string& args) {
-    const int status = std::system((std::string(CELLSIM_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+// Runs the binary; its standard error goes to `log` when given.
+int runCli(const std::string& args, const fs::path& log = "/dev/null") {
+    const int status =
+        std::system((std::string(CELLSIM_BINARY) + " " + args + " >/dev/null 2>" + log.string()).c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 struct Png {
     int w = 0, h = 0;
     bool uniform = true;
+    long differs_from_corner = 0;  // pixels not of the background colour (the top-left pixel's)
 };
 
 Png decode(const fs::path& p) {
@@ -34,10 +39,8 @@ Png decode(const fs::path& p) {
     unsigned char* data = stbi_load(p.c_str(), &png.w, &png.h, &channels, 4);
     REQUIRE_MESSAGE(data != nullptr, "cannot decode ", p.string());
     for (int i = 1; i < png.w * png.h; ++i)
-        if (std::memcmp(data + 4 * i, data, 4) != 0) {
-            png.uniform = false;
-            break;
-        }
+        if (std::memcmp(data + 4 * i, data, 4) != 0) ++png.differs_from_corner;
+    png.uniform = png.differs_from_corner == 0;
     stbi_image_free(data);
     return png;
 }
@@ -59,6 +62,26 @@ TEST_CASE("cellsim render: frames by simulated time, manifest rows, PNG size") {
     REQUIRE(manifest.size() == 4);  // header + frames at t = 0, 1, 2 us
     CHECK(manifest[0] == "file,t_s,turgor_Pa,X_over_X0");
     CHECK(manifest[2].rfind("frame_000001.png,", 0) == 0);
+    // The rows' values: frame times on the 1 us schedule (the step that reaches it: within one dt_s of 2e-8 s),
+    // a cell inflating from turgor 0 and X/X0 = 1 as water flows in (fresh_cell).
+    std::vector<std::vector<double>> rows;
+    for (std::size_t i = 1; i < manifest.size(); ++i) {
+        std::vector<double> v;
+        std::stringstream line(manifest[i].substr(manifest[i].find(',') + 1));
+        for (std::string cell; std::getline(line, cell, ',');) v.push_back(std::stod(cell));
+        REQUIRE(v.size() == 3);
+        rows.push_back(v);
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+        CHECK(rows[i][0] >= 1e-6 * static_cast<double>(i));
+        CHECK(rows[i][0] <= 1e-6 * static_cast<double>(i) + 2e-8);
+    }
+    CHECK(rows[0][1] == 0.0);
+    CHECK(rows[0][2] == 1.0);
+    CHECK(rows[2][1] > rows[1][1]);
+    CHECK(rows[1][1] > 0.0);
+    CHECK(rows[2][2] > rows[1][2]);
+    CHECK(rows[1][2] > 1.0);
     for (int i = 0; i < 3; ++i) {
         const Png png = decode(dir / ("frame_00000" + std::to_string(i) + ".png"));
         CHECK(png.w == 200);
@@ -72,13 +95,27 @@ TEST_CASE("cellsim render: frames by simulated time, manifest rows, PNG size") {
 TEST_CASE("cellsim figure3: fresh, dried and side-by-side PNGs of the stated size") {
     const fs::path dir = fs::temp_directory_path() / ("cellsim_figure3_cli_test_" + std::to_string(::getpid()));
     fs::remove_all(dir);
-    REQUIRE(runCli("figure3 --size 256x240 --out " + dir.string()) == 0);
-    for (const char* f : {"fresh.png", "dried.png"}) {
-        const Png png = decode(dir / f);
-        CHECK(png.w == 256);
-        CHECK(png.h == 240);
-        CHECK_FALSE(png.uniform);
+    fs::create_directories(dir);
+    REQUIRE(runCli("figure3 --size 256x240 --out " + dir.string(), dir / "log.txt") == 0);
+    // The command's summary line: "figure3: fresh X/X0 1.000, dried X/X0 0.3.., A/A0 0...".
+    double fresh_x = 0, dried_x = 0, dried_a = 0;
+    bool summary = false;
+    for (const std::string& l : lines(dir / "log.txt"))
+        summary = summary || std::sscanf(l.c_str(), "figure3: fresh X/X0 %lf, dried X/X0 %lf, A/A0 %lf", &fresh_x,
+                                         &dried_x, &dried_a) == 3;
+    REQUIRE(summary);
+    CHECK(fresh_x == 1.0);     // the fresh state is its own reference
+    CHECK(dried_x < 0.4);      // strongly dried (the command's X/X0 ~ 0.3)
+    CHECK(dried_a < 0.6);      // and shrunk with it
+    Png panel[2];
+    for (int i = 0; i < 2; ++i) {
+        panel[i] = decode(dir / (i == 0 ? "fresh.png" : "dried.png"));
+        CHECK(panel[i].w == 256);
+        CHECK(panel[i].h == 240);
+        CHECK_FALSE(panel[i].uniform);
     }
+    // Same scale in both panels: the dried cell covers fewer pixels than the fresh one.
+    CHECK(panel[1].differs_from_corner < panel[0].differs_from_corner);
     const Png both = decode(dir / "figure3.png");
     CHECK(both.w > 2 * 256);  // two panels and the gap between them
     CHECK(both.h == 240);

@@ -15,8 +15,10 @@
 #include "engine/scene.hpp"
 #include "engine/sweep.hpp"
 #include "test_support.hpp"
+#include "si_approx.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 namespace fs = std::filesystem;
 
 namespace {
@@ -54,7 +56,7 @@ TEST_CASE("water_potential_drying down to X/X0 = 0.2: sound dried states and fix
         CHECK(r.shape.min_lobe_particles >= 10);
         CHECK(r.shape.fluid_pieces == 1);
         // Wall polygon area = fluid area + gap layer within 10 % (the issue's bound; measured 0.93-1.0).
-        CHECK(r.shape.area_balance == doctest::Approx(1.0).epsilon(0.10));
+        CHECK(r.shape.area_balance == rel(1.0, 0.10));
         // Monotonic shrinkage with the water.
         const double a = r.end.area_m2 / fresh.area_m2, d = r.end.d_eq_m / fresh.d_eq_m;
         CHECK(a < last_a);
@@ -67,7 +69,7 @@ TEST_CASE("water_potential_drying down to X/X0 = 0.2: sound dried states and fix
             // Flaccid branch, fixed solute: M/M0 = Pi_fresh / (Psi_e - P_T) within 1 % (steady criterion
             // |Psi_c - Psi_e| < 1 kPa is 0.1-0.2 % of these Psi_e).
             const double expected = -300e3 / (r.end.external_Pa - r.end.turgor_Pa);
-            CHECK(x == doctest::Approx(expected).epsilon(0.01));
+            CHECK(x == rel(expected, 0.01));
         }
     }
 }
@@ -85,7 +87,7 @@ TEST_CASE("contraction_drying: the perimeter falls with the moisture, by c_w (1 
         last_p = p;
         // The wall warps without stretching: P/P0 ~ 0.988 [1 - 0.364 (1 - X/X0)] (MODEL §4.4.2, three digits
         // there); 2 % allows the small elastic strain left at these states.
-        CHECK(p == doctest::Approx(0.988 * (1 - 0.364 * (1 - x))).epsilon(0.02));
+        CHECK(p == rel(0.988 * (1 - 0.364 * (1 - x)), 0.02));
         CHECK(rec[i].shape.void_fraction <= 0.05);
     }
 }
@@ -133,15 +135,15 @@ TEST_CASE("drying accelerators: wall mass x 2, c_d 3e4 and dt 0.75 of the limit 
         // exchange time R / (2 Lp |Pi|) ~ 15 us: MODEL §3.2's tau with the osmotic stiffness |Pi| ~ 0.5 MPa
         // in place of the wall's, a flaccid wall having none), only the wall's residual ringing is left.
         if (i < 2) CHECK(plain.rec[i].steady);
-        else CHECK(plain.rec[i].end_s - plain.rec[i].start_s == doctest::Approx(1e-3).epsilon(1e-3));
+        else CHECK(plain.rec[i].end_s - plain.rec[i].start_s == rel(1e-3, 1e-3));
         MESSAGE(plain.rec[i].label, ": A ", f.area_m2 / p.area_m2 - 1, ", X/X0 ",
                 (f.mass_kg / f0.mass_kg) / (p.mass_kg / p0.mass_kg) - 1, ", P ", f.perimeter_m / p.perimeter_m - 1,
                 ", turgor ", f.turgor_Pa - p.turgor_Pa, " Pa (", p.turgor_Pa, ")");
-        CHECK(f.area_m2 == doctest::Approx(p.area_m2).epsilon(0.005));
-        CHECK(f.mass_kg == doctest::Approx(p.mass_kg).epsilon(0.005));
-        CHECK(f.mass_kg / f0.mass_kg == doctest::Approx(p.mass_kg / p0.mass_kg).epsilon(0.005));
-        CHECK(f.area_m2 / f0.area_m2 == doctest::Approx(p.area_m2 / p0.area_m2).epsilon(0.005));
-        CHECK(f.perimeter_m / f0.perimeter_m == doctest::Approx(p.perimeter_m / p0.perimeter_m).epsilon(0.005));
+        CHECK(f.area_m2 == rel(p.area_m2, 0.005));
+        CHECK(f.mass_kg == rel(p.mass_kg, 0.005));
+        CHECK(f.mass_kg / f0.mass_kg == rel(p.mass_kg / p0.mass_kg, 0.005));
+        CHECK(f.area_m2 / f0.area_m2 == rel(p.area_m2 / p0.area_m2, 0.005));
+        CHECK(f.perimeter_m / f0.perimeter_m == rel(p.perimeter_m / p0.perimeter_m, 0.005));
         CHECK(std::abs(f.turgor_Pa - p.turgor_Pa) <= 0.005 * p0.turgor_Pa);
     }
     MESSAGE("steps: plain ", plain.steps, ", accelerated ", fast.steps);
@@ -224,9 +226,9 @@ TEST_CASE("branched holds: the drying path leaving each state at water balance k
                 (b.area_m2 / b0.area_m2) / (p.area_m2 / p0.area_m2) - 1, ", P/P0 ",
                 (b.perimeter_m / b0.perimeter_m) / (p.perimeter_m / p0.perimeter_m) - 1, ", turgor ",
                 b.turgor_Pa - p.turgor_Pa, " Pa");
-        CHECK(b.mass_kg / b0.mass_kg == doctest::Approx(p.mass_kg / p0.mass_kg).epsilon(0.005));
-        CHECK(b.area_m2 / b0.area_m2 == doctest::Approx(p.area_m2 / p0.area_m2).epsilon(0.005));
-        CHECK(b.perimeter_m / b0.perimeter_m == doctest::Approx(p.perimeter_m / p0.perimeter_m).epsilon(0.005));
+        CHECK(b.mass_kg / b0.mass_kg == rel(p.mass_kg / p0.mass_kg, 0.005));
+        CHECK(b.area_m2 / b0.area_m2 == rel(p.area_m2 / p0.area_m2, 0.005));
+        CHECK(b.perimeter_m / b0.perimeter_m == rel(p.perimeter_m / p0.perimeter_m, 0.005));
         CHECK(std::abs(b.turgor_Pa - p.turgor_Pa) <= 0.01 * p0.turgor_Pa);
         CHECK(two.records[i].shape.void_fraction <= 0.05);
     }
@@ -292,17 +294,20 @@ TEST_CASE("branched holds: a run that fails a health check stops naming its stag
 
 TEST_CASE("fitLine recovers an exact line, and R2 of noisy data") {
     const LineFit exact = fitLine({0.2, 0.4, 0.6, 1.0}, {0.55, 0.65, 0.75, 0.95});
-    CHECK(exact.slope == doctest::Approx(0.5));
-    CHECK(exact.intercept == doctest::Approx(0.45));
-    CHECK(exact.r2 == doctest::Approx(1.0));
+    CHECK(exact.slope == rel(0.5));
+    CHECK(exact.intercept == rel(0.45));
+    CHECK(exact.r2 == rel(1.0));
     CHECK(exact.n == 4);
-    // y = x with residuals +-0.1 at 4 points: SS_res = 0.04, SS_tot = sum (y - 0.55)^2 = 0.45 -> R2 = 1 - 0.04/0.45.
+    // By hand, about the means (0.55, 0.55): S_xx = 0.45, S_xy = 0.39, S_yy = 0.37, so slope = 0.39/0.45,
+    // intercept = 0.55 (1 - slope) and R2 = S_xy^2 / (S_xx S_yy) = 0.1521/0.1665 = 0.913514. Relative 1e-12: sums
+    // of four terms; R2 = 1 (a fit that ignores the residuals) fails by 9 %.
     const LineFit noisy = fitLine({0.1, 0.4, 0.7, 1.0}, {0.2, 0.3, 0.8, 0.9});
-    CHECK(noisy.slope == doctest::Approx(0.8666667).epsilon(1e-6));
-    CHECK(noisy.r2 == doctest::Approx(1 - (0.04 + 0.0 * 0) / 0.5).epsilon(0.2));
+    CHECK(noisy.slope == rel(0.39 / 0.45));
+    CHECK(noisy.intercept == rel(0.55 * (1 - 0.39 / 0.45)));
+    CHECK(noisy.r2 == rel(0.39 * 0.39 / (0.45 * 0.37)));
     const LineFit nan_skipped = fitLine({1.0, NAN, 0.5}, {1.0, 0.4, 0.5});
     CHECK(nan_skipped.n == 2);
-    CHECK(nan_skipped.slope == doctest::Approx(1.0));
+    CHECK(nan_skipped.slope == rel(1.0));
 }
 
 TEST_CASE("cellsim sweep on a reduced 3-state scene writes figure4.csv, fits.csv, figure4.gp") {
@@ -318,8 +323,22 @@ TEST_CASE("cellsim sweep on a reduced 3-state scene writes figure4.csv, fits.csv
                           "fluid_area_over_A0", "void_fraction", "min_lobe_particles", "turgor_Pa", "osmotic_Pa",
                           "psi_ext_Pa", "roundness", "elongation", "compactness", "steps", "wall_s"})
         CHECK_MESSAGE(t.column(c) >= 0, c);
-    CHECK(t.rows[0][static_cast<std::size_t>(t.column("X_over_X0"))] == doctest::Approx(1.0));
-    CHECK(t.rows[2][static_cast<std::size_t>(t.column("X_over_X0"))] == doctest::Approx(0.40).epsilon(0.02));
+    auto at = [&](std::size_t row, const char* column) {
+        return t.rows[row][static_cast<std::size_t>(t.column(column))];
+    };
+    // The fresh state is the reference of every ratio (written to 10 digits).
+    CHECK(at(0, "X_over_X0") == rel(1.0, 1e-9));
+    CHECK(at(0, "A_over_A0") == rel(1.0, 1e-9));
+    CHECK(at(0, "Deq_over_D0") == rel(1.0, 1e-9));
+    // The last state (Psi_e = -0.75 MPa) is flaccid: fixed solute gives X/X0 = Pi_fresh / (Psi_e - P_T) within
+    // 1 % (MODEL §4.2 P2, as for the run in the first test of this file), near 0.40.
+    CHECK(at(2, "X_over_X0") == rel(-300e3 / (at(2, "psi_ext_Pa") - at(2, "turgor_Pa")), 0.01));
+    CHECK(at(2, "X_over_X0") == rel(0.40, 0.03));
+    // The cell shrinks with the water: area and equivalent diameter fall state by state, below the fresh ones.
+    CHECK(at(1, "A_over_A0") < 1.0);
+    CHECK(at(2, "A_over_A0") < at(1, "A_over_A0"));
+    CHECK(at(2, "Deq_over_D0") < at(1, "Deq_over_D0"));
+    CHECK(at(1, "Deq_over_D0") < 1.0);
     const CsvTable fits = readCsv((out / "fits.csv").string());
     CHECK(fits.rows.size() >= 5);
     CHECK(fs::exists(out / "figure4.gp"));

@@ -13,8 +13,10 @@
 #include "engine/shape_metrics.hpp"
 #include "engine/turgor.hpp"
 #include "test_support.hpp"
+#include "si_approx.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 
 namespace {
 
@@ -91,7 +93,7 @@ TEST_CASE("dry_solids: the dried area follows the mass balance A/A0 = phi_s + (1
         last_d = d;
         CHECK(rec.end.perimeter_m / fresh.perimeter_m >= 0.97);
         // X counts water: the fixed-solute law of P2 is unchanged (1 %, as for the water-only cell).
-        CHECK(x == doctest::Approx(-300e3 / (rec.end.external_Pa - rec.end.turgor_Pa)).epsilon(0.01));
+        CHECK(x == rel(-300e3 / (rec.end.external_Pa - rec.end.turgor_Pa), 0.01));
         // Mass balance of the content (flaccid, P ~ 0): A/A0 = phi_s + (1 - phi_s) X/X0, against the fresh cell
         // compressed by 300 kPa / K = 1.5 %. The wall polygon adds the wall-fluid gap layer, a near-constant
         // area because the wall keeps its length: +0.023 A0 at X/X0 = 0.2 in the water-only sweep (intercept
@@ -106,7 +108,7 @@ TEST_CASE("dry_solids: the dried area follows the mass balance A/A0 = phi_s + (1
         CHECK(rec.shape.void_fraction <= 0.05);
         CHECK(rec.shape.min_lobe_particles >= 10);
         CHECK(rec.shape.fluid_pieces == 1);
-        CHECK(rec.shape.area_balance == doctest::Approx(1.0).epsilon(0.10));
+        CHECK(rec.shape.area_balance == rel(1.0, 0.10));
     }
 }
 
@@ -132,7 +134,7 @@ TEST_CASE("turgor_law: the steady turgor follows P_T0 X/X0 and the moisture solv
         // Psi_e = P0 x - 300 kPa / x  ->  P0 x^2 - Psi_e x - 300 kPa = 0 (P0 = 300 kPa).
         const double p0 = 300e3, root = (psi + std::sqrt(psi * psi + 4 * p0 * 300e3)) / (2 * p0);
         // The flux law closes to the 1 kPa steady tolerance (0.2 % of this Psi_e): 1 %.
-        CHECK(x == doctest::Approx(root).epsilon(0.01));
+        CHECK(x == rel(root, 0.01));
         // The controller holds the interior turgor on the law; its residual enters Psi_c directly, which the
         // steady test holds within 1 kPa of Psi_e: 1 kPa (measured 12 Pa).
         CHECK(std::abs(rec.end.turgor_Pa - p0 * x) <= 1e3);
@@ -153,13 +155,13 @@ TEST_CASE("wall_stiffening: the hoop strain at the fresh turgor follows the chan
     const Measurements& m = r.records[0].end;
     CHECK(r.records[0].steady);
     const double factor = 1 + 1.0 * (1 - m.mass_kg / (2 * 1.836e-9));
-    CHECK(factor == doctest::Approx(1.5).epsilon(0.02));
+    CHECK(factor == rel(1.5, 0.02));
     // Neo-Hookean plane strain, G' t (lambda - lambda^-3) = P R0 lambda: lambda = (1 - P R0/(G' t))^(-1/4).
     const double strain = std::pow(1 - m.turgor_Pa * 75e-6 / (80e6 * factor * 6e-6), -0.25) - 1;
     // +-3 % covers the P2 settling scatter, as in the fresh_cell test; the unchanged modulus would give
     // 1.2085 %, 50 % above this, so a factor that does not reach the wall fails.
-    CHECK(m.hoop_strain == doctest::Approx(strain).epsilon(0.03));
-    CHECK(m.turgor_Pa == doctest::Approx(300e3).epsilon(0.01));
+    CHECK(m.hoop_strain == rel(strain, 0.03));
+    CHECK(m.turgor_Pa == rel(300e3, 0.01));
 }
 
 TEST_CASE("dry_solids declares phi_s of the content, and osmotic_transport then scales only the water share") {
@@ -176,23 +178,26 @@ TEST_CASE("dry_solids declares phi_s of the content, and osmotic_transport then 
     auto solids = test::makeEffect("dry_solids");  // 86.67 % water, 1500 kg/m3, dissolved
     solids->configure(w);
     const double phi_s = solidVolumeFraction(0.8667, 1500, 1000);
-    CHECK(phi_s == doctest::Approx(0.0930).epsilon(1e-3));  // (0.1333/0.8667)(1000/1500) / (1 + that)
+    CHECK(phi_s == rel(0.0930, 1e-3));  // (0.1333/0.8667)(1000/1500) / (1 + that)
     REQUIRE(w.fluid.solid_mass.size() == 2);
-    CHECK(w.fluid.solid_mass[0] == doctest::Approx(phi_s * 1e-10));
-    CHECK(w.waterMass() == doctest::Approx((1 - phi_s) * 2e-10));
+    // Relative 1e-12 throughout: a few products and sums.
+    CHECK(w.fluid.solid_mass[0] == rel(phi_s * 1e-10));
+    CHECK(w.waterMass() == rel((1 - phi_s) * 2e-10));
     solids->configure(w);  // configure runs again on every parameter change: declared once only
-    CHECK(w.waterMass() == doctest::Approx((1 - phi_s) * 2e-10));
+    CHECK(w.waterMass() == rel((1 - phi_s) * 2e-10));
     auto transport = test::makeEffect("osmotic_transport");  // Pi = -300 kPa, Psi_e = 0: inflow
     transport->configure(w);
     transport->run(Phase::Transport, w);
     const double dm = 1000 * 5e-6 * (1e-4 * 4 * side) * (0 - 100e3 + 300e3) * 5e-9;
-    CHECK(w.integrated_flux_kg == doctest::Approx(dm).epsilon(1e-12));
+    CHECK(w.integrated_flux_kg == rel(dm));
     // Water share (1 - phi_s) 1e-10 grows by dM/M_w; the dry matter stays; rho follows the particle's mass.
+    // dM/M_w = 1.1e-4: scaling the whole mass by 1 + dM/M_w instead of the water share puts 1e-5 more on the
+    // particle (1e-5 relative), and 1 + dM/M (all the mass as the reference) 1e-5 less: both far outside 1e-12.
     const double water = (1 - phi_s) * 1e-10 * (1 + dm / ((1 - phi_s) * 2e-10));
-    CHECK(w.fluid.solid_mass[0] == doctest::Approx(phi_s * 1e-10).epsilon(1e-14));
-    CHECK(w.fluid.mass[0] == doctest::Approx(phi_s * 1e-10 + water).epsilon(1e-14));
-    CHECK(w.fluid.rho[0] == doctest::Approx(1000 * w.fluid.mass[0] / 1e-10).epsilon(1e-14));
-    CHECK(w.waterMass() == doctest::Approx((1 - phi_s) * 2e-10 + dm).epsilon(1e-12));
+    CHECK(w.fluid.solid_mass[0] == rel(phi_s * 1e-10));
+    CHECK(w.fluid.mass[0] == rel(phi_s * 1e-10 + water));
+    CHECK(w.fluid.rho[0] == rel(1000 * w.fluid.mass[0] / 1e-10));
+    CHECK(w.waterMass() == rel((1 - phi_s) * 2e-10 + dm));
 }
 
 TEST_CASE("shape metrics: a round wall of short rest length has no necks, a pinched loop has one, empty or not") {

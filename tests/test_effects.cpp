@@ -2,6 +2,7 @@
 // conservation of the pair forces and exact leapfrog kinematics.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -10,9 +11,11 @@
 #include "engine/turgor.hpp"
 #include "engine/worker_pool.hpp"
 #include "test_support.hpp"
+#include "si_approx.hpp"
 
 using namespace cellsim;
 using namespace cellsim::test;
+using cellsim::test::rel;
 
 namespace {
 
@@ -51,10 +54,10 @@ TEST_CASE("wall_spring: neo-Hookean tension in stretch, linear k_s in compressio
         const double expected = lambda >= 1 ? G * t * H * (lambda - std::pow(lambda, -3))
                                             : 4 * G * t * H / l0 * (lambda * l0 - l0);
         INFO("lambda=", lambda);
-        for (double tk : w.wall.tension_N) CHECK(tk == doctest::Approx(expected).epsilon(1e-12));
+        for (double tk : w.wall.tension_N) CHECK(tk == rel(expected, 1e-12));
         // Bead 0 at (-s/2, -s/2): element 0 pulls it towards +x with T, element 3 (3 -> 0) towards +y with T.
-        CHECK(w.wall.fx[0] == doctest::Approx(expected).epsilon(1e-12));
-        CHECK(w.wall.fy[0] == doctest::Approx(expected).epsilon(1e-12));
+        CHECK(w.wall.fx[0] == rel(expected, 1e-12));
+        CHECK(w.wall.fy[0] == rel(expected, 1e-12));
         double sx = 0, sy = 0;
         for (int k = 0; k < 4; ++k) {
             sx += w.wall.fx[k];
@@ -72,8 +75,9 @@ TEST_CASE("wall_spring: stability limit is sqrt(m_w / k_s) with k_s = 4 G t H / 
     w.wall.bead_mass_kg = 1.77e-12;
     auto e = makeEffect("wall_spring");
     e->configure(w);
-    // MODEL §2.1 table: k_s = 4.07e4 N/m, dt_crit 6.6e-9 s.
-    CHECK(e->stepLimit(w).dt_s == doctest::Approx(6.59e-9).epsilon(2e-3));
+    // MODEL §2.1 table: k_s = 4.07e4 N/m, dt_crit 6.6e-9 s; 0.2 % is the table's three digits. A limit off by
+    // sqrt 2 (2/omega taken as 1/omega, or k_s for 2 k_s) fails by 40 %.
+    CHECK(e->stepLimit(w).dt_s == rel(6.59e-9, 2e-3));
 }
 
 TEST_CASE("wall_dashpot: central form projects the relative velocity on the bond") {
@@ -84,49 +88,83 @@ TEST_CASE("wall_dashpot: central form projects the relative velocity on the bond
     e->configure(w);
     e->run(Phase::Forces, w);
     // Bond 0-1 lies along x: force on 0 is gamma (v1 - v0).x = -2e-6 N in x; bond 3-0 lies along y: -1e-6 N in y.
-    CHECK(w.wall.fx[0] == doctest::Approx(-2e-6));
-    CHECK(w.wall.fy[0] == doctest::Approx(-1e-6));
-    CHECK(w.wall.fx[1] == doctest::Approx(2e-6));
-    CHECK(w.wall.fy[3] == doctest::Approx(1e-6));
+    // Relative 1e-12: round-off of the projection; a missing or negated force fails by 100 % or 200 %, the full
+    // form (no projection: the transverse 0.5 m/s adds -1e-6 N to fx[0]) by 50 %.
+    CHECK(w.wall.fx[0] == rel(-2e-6));
+    CHECK(w.wall.fy[0] == rel(-1e-6));
+    CHECK(w.wall.fx[1] == rel(2e-6));
+    CHECK(w.wall.fy[3] == rel(1e-6));
+    CHECK(std::abs(w.wall.fy[1]) <= 1e-18);  // the x bond gives no y force on bead 1 (round-off of 1e-6 N)
 }
 
-TEST_CASE("wall_bending: forces are minus the gradient of U = k_b/2 sum (theta - theta0)^2") {
-    // An irregular pentagon; the reference is a central finite difference of the energy, independent of the
-    // force formula.
+TEST_CASE("wall_bending: energy and forces of U = k_b/2 sum (theta - theta0)^2 against an independent evaluation") {
+    // The reference energy is written here from the definition: theta_k is the exterior (turning) angle of the
+    // polygon at bead k, pi minus the interior angle from acos of the edge vectors, signed by the turn's
+    // direction; theta0 = 2 pi / N for a counter-clockwise ring (MODEL §2.3, rest angle "regular"). Forces
+    // are its central differences: nothing is shared with the effect's own formula.
+    auto reference = [](const std::vector<double>& x, const std::vector<double>& y, double kb) {
+        const std::size_t n = x.size();
+        double u = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t km = (k + n - 1) % n, kp = (k + 1) % n;
+            const double ax = x[km] - x[k], ay = y[km] - y[k], bx = x[kp] - x[k], by = y[kp] - y[k];
+            const double interior = std::acos((ax * bx + ay * by) / (std::hypot(ax, ay) * std::hypot(bx, by)));
+            const double turn = (x[k] - x[km]) * (y[kp] - y[k]) - (y[k] - y[km]) * (x[kp] - x[k]);
+            const double theta = (turn >= 0 ? 1.0 : -1.0) * (std::numbers::pi - interior);
+            const double d = theta - 2 * std::numbers::pi / static_cast<double>(n);
+            u += 0.5 * kb * d * d;
+        }
+        return u;
+    };
+    const double kb = 2.5;
+    // The right isosceles triangle (0,0), (1,0), (0,1): turning angles pi/2, 3pi/4, 3pi/4 against 2pi/3, so
+    // U = k_b/2 ((pi/6)^2 + 2 (pi/12)^2) = k_b pi^2 / 48 by hand.
+    {
+        World w;
+        resizeWall(w, 3);
+        w.wall.x = {0.0, 1.0, 0.0};
+        w.wall.y = {0.0, 0.0, 1.0};
+        auto e = makeEffect("wall_bending", {{"stiffness_N_m_rad", kb}});
+        e->configure(w);
+        e->run(Phase::Forces, w);
+        CHECK(w.wall_elastic_energy_J == rel(kb * std::numbers::pi * std::numbers::pi / 48));
+        CHECK(reference(w.wall.x, w.wall.y, kb) == rel(kb * std::numbers::pi * std::numbers::pi / 48));
+        // The sharp corner (bead 0, turning pi/2 < 2pi/3) is pushed outwards, to -x and -y alike by symmetry.
+        CHECK(w.wall.fx[0] < 0);
+        CHECK(w.wall.fx[0] == rel(w.wall.fy[0]));
+    }
+    // An irregular pentagon, every bead displaced.
     World w;
     resizeWall(w, 5);
     w.wall.x = {1.0, 0.4, -0.8, -0.7, 0.5};
     w.wall.y = {0.0, 0.9, 0.6, -0.7, -0.8};
-    w.wall.bead_mass_kg = 1;
-    const double kb = 2.5;
     auto e = makeEffect("wall_bending", {{"stiffness_N_m_rad", kb}});
     e->configure(w);
-    auto energy = [&](World& ww) {
-        clearForces(ww);
-        ww.wall_elastic_energy_J = 0;
-        e->run(Phase::Forces, ww);
-        return ww.wall_elastic_energy_J;
-    };
     clearForces(w);
     w.wall_elastic_energy_J = 0;
     e->run(Phase::Forces, w);
-    const std::vector<double> fx = w.wall.fx, fy = w.wall.fy;
+    // Energy: the effect's atan2 and this acos agree to round-off (1e-12 of U ~ 1).
+    CHECK(w.wall_elastic_energy_J == rel(reference(w.wall.x, w.wall.y, kb)));
+    CHECK(w.wall_elastic_energy_J > 0.1);  // the pentagon is far from regular: no vacuous 0 = 0
     const double eps = 1e-6;
+    double fmax = 0;
     for (int k = 0; k < 5; ++k) {
-        World p = w, m = w;
-        p.wall.x[k] += eps;
-        m.wall.x[k] -= eps;
-        const double gx = (energy(p) - energy(m)) / (2 * eps);
-        p = w;
-        m = w;
-        p.wall.y[k] += eps;
-        m.wall.y[k] -= eps;
-        const double gy = (energy(p) - energy(m)) / (2 * eps);
+        const auto i = static_cast<std::size_t>(k);
+        std::vector<double> xp = w.wall.x, xm = w.wall.x, yp = w.wall.y, ym = w.wall.y;
+        xp[i] += eps;
+        xm[i] -= eps;
+        yp[i] += eps;
+        ym[i] -= eps;
+        const double gx = (reference(xp, w.wall.y, kb) - reference(xm, w.wall.y, kb)) / (2 * eps);
+        const double gy = (reference(w.wall.x, yp, kb) - reference(w.wall.x, ym, kb)) / (2 * eps);
         INFO("bead ", k);
-        // Difference error O(eps^2 U''') ~ 1e-12; 1e-6 absolute covers round-off of the energy difference.
-        CHECK(fx[static_cast<std::size_t>(k)] == doctest::Approx(-gx).epsilon(1e-6));
-        CHECK(fy[static_cast<std::size_t>(k)] == doctest::Approx(-gy).epsilon(1e-6));
+        // Difference error (eps^2 times the third derivative, ~1e-12) plus round-off of U / eps (~1e-10), on
+        // forces of order 1: 1e-6 relative; a missing, negated or wrongly scaled force fails by 100 % or more.
+        CHECK(w.wall.fx[i] == rel(-gx, 1e-6));
+        CHECK(w.wall.fy[i] == rel(-gy, 1e-6));
+        fmax = std::max({fmax, std::abs(gx), std::abs(gy)});
     }
+    CHECK(fmax > 0.1);
 }
 
 TEST_CASE("wall_fluid_contact: (12,4) shifted force on a fluid particle, reactions on bead and virtual bead") {
@@ -147,10 +185,10 @@ TEST_CASE("wall_fluid_contact: (12,4) shifted force on a fluid particle, reactio
     // Hand value at r = 2.5 um: f0 [(3/2.5)^12 - (3/2.5)^4 - ((3/6)^12 - (3/6)^4)]
     //   = 6e-5 * (8.916100448 - 2.0736 - (0.000244141 - 0.0625)) = 4.14286e-4 N, pushing the particle to +x.
     const double expected = 6e-5 * (std::pow(1.2, 12) - std::pow(1.2, 4) - (std::pow(0.5, 12) - std::pow(0.5, 4)));
-    CHECK(expected == doctest::Approx(4.14286e-4).epsilon(1e-5));
-    CHECK(w.fluid.fx[0] == doctest::Approx(expected).epsilon(1e-12));
-    CHECK(w.fluid.fy[0] == doctest::Approx(0.0));
-    CHECK(w.wall.fx[0] == doctest::Approx(-expected).epsilon(1e-12));
+    CHECK(expected == rel(4.14286e-4, 1e-5));
+    CHECK(w.fluid.fx[0] == rel(expected, 1e-12));
+    CHECK(std::abs(w.fluid.fy[0]) <= 1e-12 * expected);  // along x only: round-off of a zero dy
+    CHECK(w.wall.fx[0] == rel(-expected, 1e-12));
 
     // The same particle near virtual bead 0 (centre index N_w + 0): the reaction lands on the virtual bead;
     // the stepper then splits it 1/2-1/2 onto beads 0 and 1.
@@ -159,8 +197,8 @@ TEST_CASE("wall_fluid_contact: (12,4) shifted force on a fluid particle, reactio
     w.fluid.y = {2.5e-6};
     w.contact_pairs.centre = {3};
     e->run(Phase::Forces, w);
-    CHECK(w.fluid.fy[0] == doctest::Approx(expected).epsilon(1e-12));
-    CHECK(w.virt.fy[0] == doctest::Approx(-expected).epsilon(1e-12));
+    CHECK(w.fluid.fy[0] == rel(expected, 1e-12));
+    CHECK(w.virt.fy[0] == rel(-expected, 1e-12));
     CHECK(w.wall.fy[0] == 0.0);
 }
 
@@ -194,13 +232,13 @@ TEST_CASE("wall_fluid_contact with the fluid in halves (N_f >= 4096): every reac
         e->run(Phase::Forces, w);
         const double expected = 6e-5 * (std::pow(1.2, 12) - std::pow(1.2, 4) - (std::pow(0.5, 12) - std::pow(0.5, 4)));
         const double diagonal = expected / std::sqrt(2.0);  // each component of the diagonal pushes
-        CHECK(w.fluid.fx[0] == doctest::Approx(expected).epsilon(1e-12));
-        CHECK(w.fluid.fx[n - 1] == doctest::Approx(diagonal).epsilon(1e-12));
-        CHECK(w.fluid.fy[n - 2] == doctest::Approx(diagonal).epsilon(1e-12));
-        CHECK(w.wall.fx[0] == doctest::Approx(-expected - diagonal).epsilon(1e-12));
-        CHECK(w.wall.fy[0] == doctest::Approx(-diagonal).epsilon(1e-12));
-        CHECK(w.virt.fx[0] == doctest::Approx(-diagonal).epsilon(1e-12));
-        CHECK(w.virt.fy[0] == doctest::Approx(-diagonal).epsilon(1e-12));
+        CHECK(w.fluid.fx[0] == rel(expected, 1e-12));
+        CHECK(w.fluid.fx[n - 1] == rel(diagonal, 1e-12));
+        CHECK(w.fluid.fy[n - 2] == rel(diagonal, 1e-12));
+        CHECK(w.wall.fx[0] == rel(-expected - diagonal, 1e-12));
+        CHECK(w.wall.fy[0] == rel(-diagonal, 1e-12));
+        CHECK(w.virt.fx[0] == rel(-diagonal, 1e-12));
+        CHECK(w.virt.fy[0] == rel(-diagonal, 1e-12));
     }
 }
 
@@ -221,20 +259,20 @@ TEST_CASE("pressure and continuity on two particles against the hand-computed qu
     p->run(Phase::Density, w);
     c->run(Phase::Density, w);
     p->run(Phase::Forces, w);
-    CHECK(w.fluid.pressure[0] == doctest::Approx(20e6 * 0.010).epsilon(1e-12));
-    CHECK(w.fluid.pressure[1] == doctest::Approx(20e6 * 0.005).epsilon(1e-12));
+    CHECK(w.fluid.pressure[0] == rel(20e6 * 0.010, 1e-12));
+    CHECK(w.fluid.pressure[1] == rel(20e6 * 0.005, 1e-12));
     // Quartic at q = 1: dW/dr = (a/h)(-9/4 + 19/8 - 5/8) = -0.5 a/h, a = 15/(7 pi h^2).
     const double h = 6e-6, a = 15.0 / (7.0 * std::numbers::pi * h * h), dwdr = -0.5 * a / h;
     // Particle 0 is at -x of particle 1, so grad_0 W_01 = dW/dr * (x0 - x1)/r = -dW/dr (along +x).
     const double grad0x = -dwdr;
     const double term = 2e5 / (1010.0 * 1010.0) + 1e5 / (1005.0 * 1005.0);
     const double f0x = -3e-12 * (3e-12 / 1e-4) * term * grad0x;  // m_0 mu_1 (...) grad_0 W_01
-    CHECK(w.fluid.fx[0] == doctest::Approx(f0x).epsilon(1e-12));
-    CHECK(w.fluid.fx[1] == doctest::Approx(-f0x).epsilon(1e-12));
+    CHECK(w.fluid.fx[0] == rel(f0x, 1e-12));
+    CHECK(w.fluid.fx[1] == rel(-f0x, 1e-12));
     CHECK(f0x < 0);  // pressure pushes the pair apart: particle 0 to -x
     // Continuity: d rho_0/dt = mu_1 (v_0 - v_1) . grad_0 W_01 = (3e-12/1e-4) * 2 * grad0x (approaching: > 0).
-    CHECK(w.fluid.drho[0] == doctest::Approx(3e-8 * 2.0 * grad0x).epsilon(1e-12));
-    CHECK(w.fluid.drho[1] == doctest::Approx(3e-8 * 2.0 * grad0x).epsilon(1e-12));
+    CHECK(w.fluid.drho[0] == rel(3e-8 * 2.0 * grad0x, 1e-12));
+    CHECK(w.fluid.drho[1] == rel(3e-8 * 2.0 * grad0x, 1e-12));
     CHECK(w.fluid.drho[0] > 0);
 }
 
@@ -254,8 +292,8 @@ TEST_CASE("morris_viscosity on two particles: hand value, opposes the relative v
     const double r2 = 9e-12;
     // F_0 = m_0 mu_1 (2 eta) r^2 grad / (rho_0 rho_1 (r^2 + 0.01 h^2)) (v_0 - v_1)
     const double expected = 3e-12 * 3e-8 * 2 * 1e-2 * r2 * grad / (1e6 * (r2 + 0.01 * h * h)) * 0.4;
-    CHECK(w.fluid.fy[0] == doctest::Approx(expected).epsilon(1e-12));
-    CHECK(w.fluid.fy[1] == doctest::Approx(-expected).epsilon(1e-12));
+    CHECK(w.fluid.fy[0] == rel(expected, 1e-12));
+    CHECK(w.fluid.fy[1] == rel(-expected, 1e-12));
     CHECK(w.fluid.fy[0] < 0);
 }
 
@@ -311,8 +349,10 @@ TEST_CASE("settling_damping: force -c_d m v on fluid and wall") {
     auto e = makeEffect("settling_damping", {{"rate_per_s", 1e5}});
     e->configure(w);
     e->run(Phase::Forces, w);
-    CHECK(w.wall.fx[0] == doctest::Approx(-1e5 * 2e-12 * 1.0));
-    CHECK(w.fluid.fy[0] == doctest::Approx(-1e5 * 3e-12 * -2.0));
+    // Relative 1e-12: one product; a missing or negated force fails by 100 % or 200 %, a force without the mass
+    // by orders of magnitude.
+    CHECK(w.wall.fx[0] == rel(-1e5 * 2e-12 * 1.0));
+    CHECK(w.fluid.fy[0] == rel(-1e5 * 3e-12 * -2.0));
 }
 
 TEST_CASE("leapfrog integrates constant acceleration exactly: x_n = a (n dt)^2 / 2") {
@@ -328,8 +368,8 @@ TEST_CASE("leapfrog integrates constant acceleration exactly: x_n = a (n dt)^2 /
         w.first_step = false;
     }
     // Leapfrog is exact for constant acceleration; 1e-12 relative covers round-off over 100 steps.
-    CHECK(w.fluid.x[0] == doctest::Approx(0.5 * 3.0 * 0.1 * 0.1).epsilon(1e-12));
-    CHECK(w.fluid.vx[0] == doctest::Approx(3.0 * 0.0995).epsilon(1e-12));  // v at t = 99.5 dt
+    CHECK(w.fluid.x[0] == rel(0.5 * 3.0 * 0.1 * 0.1, 1e-12));
+    CHECK(w.fluid.vx[0] == rel(3.0 * 0.0995, 1e-12));  // v at t = 99.5 dt
 }
 
 TEST_CASE("osmotic_transport: dM = rho_w Lp A_w (Psi_e - P_T - Pi) dt, spread uniformly on m and rho") {
@@ -345,15 +385,16 @@ TEST_CASE("osmotic_transport: dM = rho_w Lp A_w (Psi_e - P_T - Pi) dt, spread un
     resizeFluid(w, 2, 1e-10, 1000);  // dM/M = 1e-4 per step: below the 1e-3 cap (checked below)
     w.fluid.pressure = {100e3, 200e3};
     w.fluid.near_wall = {0, 1};  // only particle 0 is interior: P_T = 100 kPa (MODEL §3.4, §0.4 P1)
-    CHECK(interiorTurgor(w) == doctest::Approx(100e3));
+    CHECK(interiorTurgor(w) == rel(100e3));
     auto e = makeEffect("osmotic_transport");  // Pi = -300 kPa, Psi_e = 0, Lp = 5e-6
     e->configure(w);
     e->run(Phase::Transport, w);
     const double dm = 1000 * 5e-6 * (1e-4 * 4 * side) * (0 - 100e3 + 300e3) * 5e-9;
-    CHECK(w.integrated_flux_kg == doctest::Approx(dm).epsilon(1e-12));
+    // Relative 1e-12: a few products; any error in A_w, the drive or the spreading is far larger.
+    CHECK(w.integrated_flux_kg == rel(dm));
     const double s = 1 + dm / 2e-10;
-    CHECK(w.fluid.mass[0] == doctest::Approx(1e-10 * s).epsilon(1e-14));
-    CHECK(w.fluid.rho[1] == doctest::Approx(1000 * s).epsilon(1e-14));
+    CHECK(w.fluid.mass[0] == rel(1e-10 * s));
+    CHECK(w.fluid.rho[1] == rel(1000 * s));
 
     // With a hundredth of the mass the same drive would change it by 1 % in one step: capped at 0.1 %
     // (MODEL §3.2 c), and the water balance counts what was applied.
@@ -361,6 +402,9 @@ TEST_CASE("osmotic_transport: dM = rho_w Lp A_w (Psi_e - P_T - Pi) dt, spread un
     small.fluid.mass = {1e-12, 1e-12};
     small.integrated_flux_kg = 0;
     e->run(Phase::Transport, small);
-    CHECK(small.integrated_flux_kg == doctest::Approx(1e-3 * 2e-12).epsilon(1e-12));
-    CHECK(small.fluid.mass[0] == doctest::Approx(1e-12 * 1.001).epsilon(1e-14));
+    // Relative 1e-12: the uncapped drive gives 1e-2 (10 times the flux, mass 1.01e-12 kg), a cap of 1e-2 or no
+    // cap fails by 900 % in the flux and 0.9 % in the mass.
+    CHECK(small.integrated_flux_kg == rel(1e-3 * 2e-12));
+    CHECK(small.fluid.mass[0] == rel(1e-12 * 1.001));
+    CHECK(small.fluid.rho[0] == rel(1000 * 1.001));
 }

@@ -5,16 +5,18 @@
 #include <numbers>
 
 #include "engine/geometry.hpp"
+#include "si_approx.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 
 TEST_CASE("square: area, perimeter, hull, Feret, inside test") {
     const std::vector<double> x{0, 2, 2, 0}, y{0, 0, 2, 2};
     const Polygon p{x, y};
-    CHECK(signedArea(p) == doctest::Approx(4.0));
-    CHECK(perimeter(p) == doctest::Approx(8.0));
-    CHECK(hullPerimeter(p) == doctest::Approx(8.0));
-    CHECK(feretDiameter(p) == doctest::Approx(2 * std::sqrt(2.0)));
+    CHECK(signedArea(p) == rel(4.0, 1e-5));
+    CHECK(perimeter(p) == rel(8.0, 1e-5));
+    CHECK(hullPerimeter(p) == rel(8.0, 1e-5));
+    CHECK(feretDiameter(p) == rel(2 * std::sqrt(2.0), 1e-5));
     CHECK(pointInPolygon(p, 1, 1));
     CHECK_FALSE(pointInPolygon(p, 3, 1));
     CHECK_FALSE(selfIntersects(p));
@@ -30,12 +32,12 @@ TEST_CASE("ellipse polygon: fitted axes equal the semi-axes times 2") {
     }
     const Polygon p{x, y};
     const EllipseAxes e = ellipseAxes(p);
-    CHECK(e.major_m == doctest::Approx(6.0).epsilon(1e-5));
-    CHECK(e.minor_m == doctest::Approx(2.0).epsilon(1e-5));
-    CHECK(e.cx_m == doctest::Approx(5.0).epsilon(1e-9));
-    CHECK(e.cy_m == doctest::Approx(-2.0).epsilon(1e-9));
-    CHECK(signedArea(p) == doctest::Approx(3 * std::numbers::pi).epsilon(1e-5));
-    CHECK(feretDiameter(p) == doctest::Approx(6.0).epsilon(1e-9));
+    CHECK(e.major_m == rel(6.0, 1e-5));
+    CHECK(e.minor_m == rel(2.0, 1e-5));
+    CHECK(e.cx_m == rel(5.0, 1e-9));
+    CHECK(e.cy_m == rel(-2.0, 1e-9));
+    CHECK(signedArea(p) == rel(3 * std::numbers::pi, 1e-5));
+    CHECK(feretDiameter(p) == rel(6.0, 1e-9));
 }
 
 TEST_CASE("warped star: hull perimeter below polygon perimeter, bow-tie self-intersects") {
@@ -48,7 +50,7 @@ TEST_CASE("warped star: hull perimeter below polygon perimeter, bow-tie self-int
     const Polygon star{x, y};
     CHECK(hullPerimeter(star) < perimeter(star));
     // Hull = regular pentagon of circumradius 1: perimeter 10 sin(pi/5).
-    CHECK(hullPerimeter(star) == doctest::Approx(10 * std::sin(std::numbers::pi / 5)));
+    CHECK(hullPerimeter(star) == rel(10 * std::sin(std::numbers::pi / 5), 1e-5));
     CHECK_FALSE(selfIntersects(star));
     const std::vector<double> bx{0, 1, 1, 0}, by{0, 1, 0, 1};
     CHECK(selfIntersects(Polygon{bx, by}));

@@ -15,9 +15,11 @@
 
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
+#include "si_approx.hpp"
 #include "test_support.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 
 namespace {
 
@@ -27,6 +29,9 @@ struct Outcome {
     bool healthy = true;
     std::string failure;
     HealthRecord record;
+    std::vector<StageRecord> stages;  // the protocol's records (stages that ended)
+    Measurements last;                // the newest measurement
+    double integrated_flux_kg = 0;
 };
 
 // Runs a hard scene to its protocol end, or for at most `until_s` of simulated time (the CI cut).
@@ -42,6 +47,9 @@ Outcome runHard(const std::string& name, double until_s = -1) {
     o.healthy = runner.healthy();
     o.failure = runner.failure().message;
     o.record = runner.health();
+    o.stages = runner.protocol().records();
+    o.last = runner.last();
+    o.integrated_flux_kg = runner.sim().world().integrated_flux_kg;
     std::ostringstream m;
     m.precision(3);
     m << name << ": " << o.steps << " steps, " << o.wall_s << " s wall, worst margins:";
@@ -58,22 +66,91 @@ void checkGreen(const Outcome& o) {
 
 }  // namespace
 
-TEST_CASE("hard: high turgor (Pi = -1.5 MPa)") { checkGreen(runHard("high_turgor")); }
-TEST_CASE("hard: maximal permeability (Lp = 1e-4)") { checkGreen(runHard("max_permeability")); }
-TEST_CASE("hard: zero permeability") { checkGreen(runHard("zero_permeability")); }
-TEST_CASE("hard: osmotic potential jumps -300 -> 0 -> -300 kPa") { checkGreen(runHard("osmotic_jumps")); }
-TEST_CASE("hard: coarse resolution (N_f = 100), 200 us") { checkGreen(runHard("coarse", 200e-6)); }
+// A case that settles: its one stage ends steady with the interior turgor at Psi_e - Pi (Psi_e = 0 here). The
+// flux law closes to the steady test's 1 kPa, 0.3 % of 300 kPa: 1 % (as the fresh_cell validation).
+void checkSteadyTurgor(const Outcome& o, double turgor_Pa) {
+    REQUIRE(o.stages.size() == 1);
+    CHECK(o.stages[0].steady);
+    CHECK(o.stages[0].end.turgor_Pa == rel(turgor_Pa, 0.01));
+}
+
+TEST_CASE("hard: high turgor (Pi = -1.5 MPa)") {
+    const Outcome o = runHard("high_turgor");
+    checkGreen(o);
+    checkSteadyTurgor(o, 1.5e6);
+}
+TEST_CASE("hard: maximal permeability (Lp = 1e-4)") {
+    const Outcome o = runHard("max_permeability");
+    checkGreen(o);
+    checkSteadyTurgor(o, 300e3);
+}
+TEST_CASE("hard: zero permeability") {
+    const Outcome o = runHard("zero_permeability");
+    checkGreen(o);
+    // Sealed: no water crosses the wall, so the mass is the initial one and the unpressurised cell stays at
+    // turgor ~0: the contact layer alone, well under 1 % of the 300 kPa the open cell reaches.
+    CHECK(o.integrated_flux_kg == 0.0);
+    CHECK(o.last.water_balance_rel == 0.0);
+    CHECK(std::abs(o.last.turgor_Pa) < 3e3);
+}
+TEST_CASE("hard: osmotic potential jumps -300 -> 0 -> -300 kPa") {
+    const Outcome o = runHard("osmotic_jumps");
+    checkGreen(o);
+    // The water follows each jump: in at Pi = -300 kPa, out at Pi = 0 (the turgor now pushes it out), in again.
+    REQUIRE(o.stages.size() == 3);
+    CHECK(o.stages[0].end.turgor_Pa > 100e3);
+    CHECK(o.stages[1].end.mass_kg < o.stages[0].end.mass_kg);
+    CHECK(o.stages[1].end.turgor_Pa < o.stages[0].end.turgor_Pa);
+    CHECK(o.stages[2].end.mass_kg > o.stages[1].end.mass_kg);
+}
+TEST_CASE("hard: coarse resolution (N_f = 100), 200 us") {
+    const Outcome o = runHard("coarse", 200e-6);
+    checkGreen(o);
+    checkSteadyTurgor(o, 300e3);
+}
 // The fine case costs ~0.4 ms per step; CI runs its first 20 us (10^4 steps), the inflow transient.
-TEST_CASE("hard: fine resolution (N_f = 4000), first 20 us") { checkGreen(runHard("fine", 20e-6)); }
-TEST_CASE("hard: dt at 95 % of the stability limit") { checkGreen(runHard("dt_near_limit")); }
+TEST_CASE("hard: fine resolution (N_f = 4000), first 20 us") {
+    const Outcome o = runHard("fine", 20e-6);
+    checkGreen(o);
+    // Inflating: water has come in (the flux integral is the mass gained) and raised the turgor.
+    CHECK(o.integrated_flux_kg > 0);
+    CHECK(o.last.turgor_Pa > 10e3);
+    CHECK(o.last.turgor_Pa < 300e3);
+}
+TEST_CASE("hard: dt at 95 % of the stability limit") {
+    const Outcome o = runHard("dt_near_limit");
+    checkGreen(o);
+    checkSteadyTurgor(o, 300e3);
+}
 // 10^6 steps take about a minute here; CI runs 2 x 10^5 (1 ms), the full run is `cellsim run --scene
 // hard/long_run --steady` (docs/hard_cases.md).
-TEST_CASE("hard: long run, first 2e5 steps") { checkGreen(runHard("long_run", 1e-3)); }
-TEST_CASE("hard: stiff (beam) bending wall") { checkGreen(runHard("stiff_bending")); }
-TEST_CASE("hard: fluid seeded touching the wall") { checkGreen(runHard("touching_wall")); }
+TEST_CASE("hard: long run, first 2e5 steps") {
+    const Outcome o = runHard("long_run", 1e-3);
+    checkGreen(o);
+    CHECK(o.last.turgor_Pa == rel(300e3, 0.01));  // long inflated by then, and held
+}
+TEST_CASE("hard: stiff (beam) bending wall") {
+    const Outcome o = runHard("stiff_bending");
+    checkGreen(o);
+    checkSteadyTurgor(o, 300e3);
+}
+TEST_CASE("hard: fluid seeded touching the wall") {
+    const Outcome o = runHard("touching_wall");
+    checkGreen(o);
+    checkSteadyTurgor(o, 300e3);
+}
 TEST_CASE("hard: extreme drying to X/X0 = 0.15") {
     const Outcome o = runHard("extreme_drying");
     checkGreen(o);
+    // The last state (Psi_e = -2 MPa) is flaccid with fixed solute: X/X0 = Pi_fresh / (Psi_e - P_T) within 1 %
+    // (MODEL §4.2 P2), near 0.15; X/X0 against the fresh stage's mass.
+    REQUIRE(o.stages.size() >= 2);
+    const Measurements& fresh = o.stages.front().end;
+    const Measurements& dry = o.stages.back().end;
+    const double x = dry.mass_kg / fresh.mass_kg;
+    CHECK(x == rel(-300e3 / (dry.external_Pa - dry.turgor_Pa), 0.01));
+    CHECK(x == rel(0.15, 0.05));
+    CHECK(dry.area_m2 < 0.5 * fresh.area_m2);
 }
 
 TEST_CASE("hard: random live changes of Pi, Lp and Psi_e every 50 steps for 1e5 steps stay stable") {
@@ -92,11 +169,19 @@ TEST_CASE("hard: random live changes of Pi, Lp and Psi_e every 50 steps for 1e5 
         const double t = sim.world().time_s + 50 * sim.world().dt_s;
         while (runner.advance(RunTarget{t, false})) {
         }
-        clamped += !sim.setParameter("osmotic_transport", "osmotic_potential_Pa", pi(rng)).empty();
-        clamped += !sim.setParameter("osmotic_transport", "permeability_m_Pa_s", std::pow(10.0, lp_exp(rng))).empty();
-        clamped += !sim.setParameter("osmotic_transport", "external_potential_Pa", psi(rng)).empty();
-        CHECK(sim.parameter("osmotic_transport", "permeability_m_Pa_s") <= 1e-4);
-        CHECK(sim.parameter("osmotic_transport", "osmotic_potential_Pa") <= 0.0);
+        // A value beyond a range's end is set to that end (Pi and Psi_e 0); one inside is taken as given. Lp
+        // beyond 1e-4 is clamped to it, or further down to the largest the step integrates (the water exchange
+        // limit), and then the note says so.
+        const double want_pi = pi(rng), want_lp = std::pow(10.0, lp_exp(rng)), want_psi = psi(rng);
+        clamped += !sim.setParameter("osmotic_transport", "osmotic_potential_Pa", want_pi).empty();
+        const bool lp_clamped = !sim.setParameter("osmotic_transport", "permeability_m_Pa_s", want_lp).empty();
+        clamped += lp_clamped;
+        clamped += !sim.setParameter("osmotic_transport", "external_potential_Pa", want_psi).empty();
+        const double lp = sim.parameter("osmotic_transport", "permeability_m_Pa_s");
+        CHECK(lp <= std::min(want_lp, 1e-4));
+        if (!lp_clamped) CHECK(lp == want_lp);
+        CHECK(sim.parameter("osmotic_transport", "osmotic_potential_Pa") == std::min(want_pi, 0.0));
+        CHECK(sim.parameter("osmotic_transport", "external_potential_Pa") == std::min(want_psi, 0.0));
     }
     CHECK_MESSAGE(runner.healthy(), runner.failure().message);
     CHECK(sim.world().step >= 100000);

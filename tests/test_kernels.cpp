@@ -6,8 +6,10 @@
 #include <numbers>
 
 #include "engine/kernel.hpp"
+#include "si_approx.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 
 namespace {
 const KernelType kAll[] = {KernelType::Quartic, KernelType::CubicSpline, KernelType::WendlandC2};
@@ -28,7 +30,7 @@ TEST_CASE("kernels are normalised in 2-D: integral of W over the plane is 1") {
         }
         s *= dr / 3;
         INFO(kernelName(k));
-        CHECK(s == doctest::Approx(1.0).epsilon(1e-8));
+        CHECK(s == rel(1.0, 1e-8));
     }
 }
 
@@ -50,14 +52,15 @@ TEST_CASE("kernel gradient factor equals (dW/dr)/r from a central difference") {
             const double dwdr = (evaluateKernel(k, r + e, h).w - evaluateKernel(k, r - e, h).w) / (2 * e);
             INFO(kernelName(k), " q=", q);
             // Central difference error O(e^2 W''') ~ 1e-12 relative; 1e-6 allows round-off in the difference.
-            CHECK(evaluateKernel(k, r, h).grad_factor * r == doctest::Approx(dwdr).epsilon(1e-6));
+            CHECK(evaluateKernel(k, r, h).grad_factor * r == rel(dwdr, 1e-6));
         }
     }
 }
 
-TEST_CASE("kernel gradient is antisymmetric and its lattice first moment converges to the identity") {
-    // On a square lattice of spacing d: sum_b V_b grad_a W_ab = 0 by symmetry, grad_a W_ab = -grad_b W_ba for
-    // each pair, and the first moment M_xx = sum_b V_b (x_b - x_a) dW_ab/dx_a tends to the integral of W = 1
+TEST_CASE("kernel gradient sums to zero on a lattice and its first moment converges to the identity") {
+    // On a square lattice of spacing d: sum_b V_b grad_a W_ab = 0 by symmetry (the pair antisymmetry
+    // grad_a W_ab = -grad_b W_ba holds by construction: W depends on |r_ab| only), and the first moment
+    // M_xx = sum_b V_b (x_b - x_a) dW_ab/dx_a tends to the integral of W = 1
     // as h/d grows (integration by parts, the SPH gradient consistency condition). At the seed's
     // h = 1.2 d the lattice sum misses it by up to 8 % (quartic 0.921, cubic 0.991, Wendland 0.964, measured);
     // at h = 3 d it is within 0.3 %: the test asserts that convergence, not a tuned number.
@@ -74,9 +77,6 @@ TEST_CASE("kernel gradient is antisymmetric and its lattice first moment converg
                     const double rab_x = -xb, rab_y = -yb;  // r_a - r_b with a at the origin
                     const double g = evaluateKernel(k, std::hypot(xb, yb), h).grad_factor;
                     const double grad_ax = g * rab_x, grad_ay = g * rab_y;
-                    const double grad_bx = g * (-rab_x), grad_by = g * (-rab_y);  // grad_b W_ba uses r_b - r_a
-                    CHECK(grad_ax == -grad_bx);
-                    CHECK(grad_ay == -grad_by);
                     gx += d * d * grad_ax;
                     gy += d * d * grad_ay;
                     mxx += d * d * xb * grad_ax;

@@ -8,8 +8,10 @@
 #include "engine/protocol.hpp"
 #include "engine/scene.hpp"
 #include "engine/simulation.hpp"
+#include "si_approx.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 
 namespace {
 
@@ -53,13 +55,13 @@ TEST_CASE("fresh_cell: steady turgor = -Pi, Young-Laplace, hoop strain, water ba
     CHECK(s.steady);
     // At steady state the flux law itself sets P_T + Pi = Psi_e to within the 1 kPa steady tolerance (0.33 %),
     // so 1 % is the issue's bound with a 3x margin over that criterion.
-    CHECK(s.end.turgor_Pa == doctest::Approx(300e3).epsilon(0.01));
+    CHECK(s.end.turgor_Pa == rel(300e3, 0.01));
     // MODEL §0.4 P2: how the edge particles settle scatters P_YL by +-2 % between otherwise equal runs.
-    CHECK(s.end.young_laplace_Pa == doctest::Approx(s.end.turgor_Pa).epsilon(0.03));
+    CHECK(s.end.young_laplace_Pa == rel(s.end.turgor_Pa, 0.03));
     // MODEL §7.1 quotes 1.17 % (the linear small-strain value); the issue allows +-0.1 %.
     CHECK(std::abs(s.end.hoop_strain - 0.0117) < 0.001);
     // The neo-Hookean law the wall uses gives 1.2085 % at 300 kPa; +-3 % covers the P2 settling scatter.
-    CHECK(s.end.hoop_strain == doctest::Approx(neoHookeanHoopStrain(s.end.turgor_Pa)).epsilon(0.03));
+    CHECK(s.end.hoop_strain == rel(neoHookeanHoopStrain(s.end.turgor_Pa), 0.03));
     // Mass changes only through the flux: rounding of the uniform scaling is ~1e-16 per step.
     CHECK(r.max_balance <= 1e-9);
     CHECK(r.max_outside == 0);
@@ -90,13 +92,13 @@ TEST_CASE("hoop_validation: mean wall tension against P R H has slope 1 over -50
     const double slope0 = sxy / sxx;
     MESSAGE("hoop slope ", slope, " (through origin ", slope0, ")");
     // The issue's bound, 3 %: P2 scatter of single states is +-2 %, a fit over six states averages it down.
-    CHECK(slope == doctest::Approx(1.0).epsilon(0.03));
-    CHECK(slope0 == doctest::Approx(1.0).epsilon(0.03));
+    CHECK(slope == rel(1.0, 0.03));
+    CHECK(slope0 == rel(1.0, 0.03));
     const Measurements& last = r.stages.back().end;
     CHECK(std::abs(last.hoop_strain - 0.0117) < 0.001);
-    CHECK(last.hoop_strain == doctest::Approx(neoHookeanHoopStrain(last.turgor_Pa)).epsilon(0.03));
+    CHECK(last.hoop_strain == rel(neoHookeanHoopStrain(last.turgor_Pa), 0.03));
     // Hoop strain grows linearly with pressure at small strain: at 150 kPa about half the 300 kPa value.
-    CHECK(r.stages[2].end.hoop_strain / last.hoop_strain == doctest::Approx(0.5).epsilon(0.03));
+    CHECK(r.stages[2].end.hoop_strain / last.hoop_strain == rel(0.5, 0.03));
     CHECK(r.max_balance <= 1e-9);
     CHECK(r.max_outside == 0);
 }
@@ -139,8 +141,8 @@ TEST_CASE("steady-state accelerators: damping, adaptive dt and wall mass scaling
     for (const auto& [what, e] : runs) {
         MESSAGE(what, ": ", e.steps, " steps (plain ", plain.steps, "), area ", e.m.area_m2 / plain.m.area_m2 - 1,
                 ", turgor ", e.m.turgor_Pa / plain.m.turgor_Pa - 1);
-        CHECK_MESSAGE(e.m.area_m2 == doctest::Approx(plain.m.area_m2).epsilon(0.005), what);
-        CHECK_MESSAGE(e.m.turgor_Pa == doctest::Approx(plain.m.turgor_Pa).epsilon(0.005), what);
+        CHECK_MESSAGE(e.m.area_m2 == rel(plain.m.area_m2, 0.005), what);
+        CHECK_MESSAGE(e.m.turgor_Pa == rel(plain.m.turgor_Pa, 0.005), what);
     }
     // The point of them: the shipped scene needs well under half the plain run's steps.
     CHECK(runs.back().second.steps < plain.steps / 2);

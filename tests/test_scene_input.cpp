@@ -11,8 +11,10 @@
 #include "engine/scene.hpp"
 #include "engine/simulation.hpp"
 #include "test_support.hpp"
+#include "si_approx.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 
 namespace {
 
@@ -116,7 +118,7 @@ fluid_particles = 0
     const double g = sim.parameter("wall_spring", "shear_modulus_Pa");
     // Largest G with sqrt(m_w l0 / (4 G t H)) >= dt: G = m_w l0 / (4 t H dt^2) = 1.77e-12 * 4.7116e-6 /
     // (4 * 6e-6 * 1e-4 * 25e-18) = 1.39e8 Pa.
-    CHECK(g == doctest::Approx(1.77e-12 * 4.71216e-6 / (4 * 6e-6 * 1e-4 * 25e-18)).epsilon(1e-3));
+    CHECK(g == rel(1.77e-12 * 4.71216e-6 / (4 * 6e-6 * 1e-4 * 25e-18), 1e-3));
     CHECK(sim.stepBudget().limit_s >= sim.world().dt_s);
 }
 

@@ -3,6 +3,7 @@
 // count of an earlier one: an early version did, and hung on an over-counted run).
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -82,27 +83,32 @@ TEST_CASE("worker pool: sumHalves adds the halves in the documented order, the s
 
 TEST_CASE("worker pool: a worker asleep between runs and a caller asleep on a long lane are both woken") {
     // The spins give up after kSpinPolls (well under a millisecond). A pause of 5 ms before each run puts the
-    // worker to sleep; the caller's own lane then takes 2 ms, time for the woken worker to claim lane 1, which
-    // takes 5 ms, so the caller falls asleep waiting for it. Each side notifies only a sleeper it sees flagged:
-    // a lost wake-up of the worker leaves lane 1 to the caller (counted below), one of the caller hangs here.
+    // worker to sleep (it may still be spinning on a slow machine: then nothing is tested, nothing fails).
+    // Whichever thread runs lane 0 waits there until lane 1 has started, which only the other thread can do:
+    // the worker must have been woken. Lane 1 then takes 5 ms, so the caller (if it ran lane 0) falls asleep
+    // waiting for it and must be woken in turn. Each side notifies only a sleeper it sees flagged: a lost
+    // wake-up of the worker leaves lane 0 waiting until its 60 s bound (counted below), one of the caller hangs
+    // here. The pauses only shape the schedule; no outcome depends on how long anything takes.
     using namespace std::chrono_literals;
     WorkerPool pool(2);
-    const std::thread::id caller = std::this_thread::get_id();
-    int worker_lanes = 0;
+    int lanes_waited_out = 0;
     constexpr int kRuns = 20;
     for (int it = 0; it < kRuns; ++it) {
         std::this_thread::sleep_for(5ms);
+        std::atomic<bool> second_started{false};
         auto fn = [&](int lane) {
             if (lane == 0) {
-                std::this_thread::sleep_for(2ms);
-            } else if (std::this_thread::get_id() != caller) {
-                ++worker_lanes;
+                const auto give_up = std::chrono::steady_clock::now() + 60s;
+                while (!second_started.load() && std::chrono::steady_clock::now() < give_up)
+                    std::this_thread::yield();
+                if (!second_started.load()) ++lanes_waited_out;
+            } else {
+                second_started = true;
                 std::this_thread::sleep_for(5ms);
             }
         };
         pool.run(2, fn);
+        if (lanes_waited_out > 0) break;  // one lost wake-up is the failure; no need to wait out the others
     }
-    // A futex wake-up takes microseconds to tens of microseconds here; 2 ms leaves room for a busy machine,
-    // so all but a few lanes go to the worker (none would without the wake-up).
-    CHECK(worker_lanes >= kRuns - 3);
+    CHECK(lanes_waited_out == 0);
 }

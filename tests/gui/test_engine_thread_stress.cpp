@@ -1,6 +1,7 @@
 // engine_thread_stress: the engine runs flat out while another thread changes Pi, Lp and Psi_e at random,
-// inside and outside their ranges, and this thread reads frames for 2.5 s. Every frame must be internally
-// consistent. Built without GL so it also runs under ThreadSanitizer (CELLSIM_TSAN=ON).
+// inside and outside their ranges, and this thread reads frames until it has seen 50 frames, 300 changes and
+// a clamp. Every frame must be internally consistent. Built without GL so it also runs under ThreadSanitizer
+// (CELLSIM_TSAN=ON).
 #include <doctest/doctest.h>
 
 #include <atomic>
@@ -108,7 +109,10 @@ TEST_CASE("engine_thread_stress: random parameter changes while frames are read"
     std::uint64_t frames = 0, last_serial = 0, last_step = 0, run_id = 0, resets = 0, reset_run = 0;
     bool saw_clamp = false;
     std::string problem;
-    while (std::chrono::steady_clock::now() - start < 2500ms && problem.empty()) {
+    // Until enough has happened (counts, not a duration: a slow machine or TSan takes longer, never fails for
+    // it), bounded at 10 minutes only so that a stalled engine ends as a failure rather than a hang.
+    auto enough = [&] { return frames >= 50 && changes.load() >= 300 && saw_clamp && last_step > 0; };
+    while (!enough() && std::chrono::steady_clock::now() - start < 600s && problem.empty()) {
         if (!engine.refresh()) {
             std::this_thread::sleep_for(1ms);
             continue;
@@ -145,8 +149,6 @@ TEST_CASE("engine_thread_stress: random parameter changes while frames are read"
     MESSAGE(frames << " frames, " << changes.load() << " parameter changes, " << resets << " resets, last step "
                    << steps);
     CHECK_MESSAGE(problem.empty(), problem);
-    CHECK(frames >= 20);
-    CHECK(changes.load() >= 100);
-    CHECK(saw_clamp);
+    CHECK(enough());  // reached, not stopped by the bound
     CHECK(steps > 0);
 }

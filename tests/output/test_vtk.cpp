@@ -15,8 +15,10 @@
 
 #include "engine/output/vtk_writer.hpp"
 #include "engine/snapshot.hpp"
+#include "../si_approx.hpp"
 
 using namespace cellsim;
+using cellsim::test::rel;
 namespace fs = std::filesystem;
 
 namespace {
@@ -149,8 +151,8 @@ TEST_CASE("wall .vtp: a closed polyline of 2-point lines with tension per elemen
     const std::vector<double> bead_tension = arrayIn(xml, "<PointData", "tension_N");
     REQUIRE(bead_tension.size() == 4);
     // Bead 0 touches elements 3 and 0; tolerance: one rounding of the mean.
-    CHECK(bead_tension[0] == doctest::Approx(0.5 * (s.wall_tension_N[3] + s.wall_tension_N[0])).epsilon(1e-15));
-    CHECK(bead_tension[2] == doctest::Approx(0.5 * (s.wall_tension_N[1] + s.wall_tension_N[2])).epsilon(1e-15));
+    CHECK(bead_tension[0] == rel(0.5 * (s.wall_tension_N[3] + s.wall_tension_N[0]), 1e-15));
+    CHECK(bead_tension[2] == rel(0.5 * (s.wall_tension_N[1] + s.wall_tension_N[2]), 1e-15));
     CHECK(arrayIn(xml, "<PointData", "flagged") == std::vector<double>{0, 1, 0, 0});
     const std::vector<double> points = arrayIn(xml, "<Points", "");
     REQUIRE(points.size() == 12);
@@ -196,6 +198,28 @@ TEST_CASE("VtkSeries writes fluid and wall files per snapshot and lists both par
     const std::string xml = readFile(dir.path / "cell.pvd");
     CHECK(xml.find("part=\"1\" file=\"cell_wall_000000043.vtp\"") != std::string::npos);
     CHECK(series.collection().entries().size() == 4);
+    // Each part's entry carries its snapshot's simulated time (17 digits: read back exactly), fluid part 0 and
+    // wall part 1.
+    auto timestep = [&](const std::string& part, const std::string& file) {
+        std::smatch m;
+        REQUIRE_MESSAGE(std::regex_search(xml, m, std::regex("timestep=\"([^\"]+)\" group=\"\" part=\"" + part +
+                                                             "\" file=\"" + file + "\"")),
+                        file);
+        return std::stod(m[1]);
+    };
+    CHECK(timestep("0", "cell_fluid_000000042.vtp") == 1.25e-4);
+    CHECK(timestep("1", "cell_wall_000000042.vtp") == 1.25e-4);
+    CHECK(timestep("0", "cell_fluid_000000043.vtp") == 2e-4);
+    CHECK(timestep("1", "cell_wall_000000043.vtp") == 2e-4);
+    // The files hold the snapshot's values, not only the right names: the second fluid file's points are the
+    // particle positions (x, y, 0) to the last digit.
+    const std::vector<double> points = arrayIn(readFile(dir.path / "cell_fluid_000000043.vtp"), "<Points", "");
+    REQUIRE(points.size() == 3 * s.fluid_x_m.size());
+    for (std::size_t a = 0; a < s.fluid_x_m.size(); ++a) {
+        CHECK(points[3 * a] == s.fluid_x_m[a]);
+        CHECK(points[3 * a + 1] == s.fluid_y_m[a]);
+        CHECK(points[3 * a + 2] == 0.0);
+    }
 }
 
 TEST_CASE("writers throw std::runtime_error naming the path they cannot write") {

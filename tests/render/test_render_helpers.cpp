@@ -12,10 +12,12 @@
 #include "render/particle_spacing.hpp"
 #include "render/view_transform.hpp"
 #include "test_snapshots.hpp"
+#include "../si_approx.hpp"
 
 using namespace cellsim;
 using namespace cellsim::render;
 using namespace cellsim::render::test;
+using cellsim::test::rel;
 
 TEST_CASE("niceTicks: round values inside the range, at most the count asked") {
     const std::vector<double> ticks = niceTicks(312.0, 587.0, 6);
@@ -34,9 +36,9 @@ TEST_CASE("formatTick: decimals from the step, typographic minus, no negative ze
 }
 
 TEST_CASE("niceLengthAtMost picks 1, 2 or 5 x 10^k") {
-    CHECK(niceLengthAtMost(55e-6) == doctest::Approx(50e-6));
-    CHECK(niceLengthAtMost(49e-6) == doctest::Approx(20e-6));
-    CHECK(niceLengthAtMost(10e-6) == doctest::Approx(10e-6));
+    CHECK(niceLengthAtMost(55e-6) == rel(50e-6, 1e-5));
+    CHECK(niceLengthAtMost(49e-6) == rel(20e-6, 1e-5));
+    CHECK(niceLengthAtMost(10e-6) == rel(10e-6, 1e-5));
 }
 
 TEST_CASE("field units: kPa for pressure, SI prefixes fitted to the range for speed and mass") {
@@ -52,7 +54,7 @@ TEST_CASE("field units: kPa for pressure, SI prefixes fitted to the range for sp
 TEST_CASE("fieldValues: speed is the velocity magnitude") {
     Snapshot s;
     addParticle(s, 0, 0, 7.0, 999.0, 3e-3, 4e-3, 2e-15);
-    CHECK(fieldValues(s, Field::Speed)[0] == doctest::Approx(5e-3));
+    CHECK(fieldValues(s, Field::Speed)[0] == rel(5e-3, 1e-5));
     CHECK(fieldValues(s, Field::Pressure)[0] == 7.0);
     CHECK(fieldValues(s, Field::Density)[0] == 999.0);
     CHECK(fieldValues(s, Field::Mass)[0] == 2e-15);
@@ -79,30 +81,30 @@ TEST_CASE("colour scale: automatic range, diverging range symmetric about zero, 
 TEST_CASE("particle spacing: h / 1.2 when given, else the nearest-neighbour distance") {
     Snapshot s;
     s.smoothing_length_m = 6e-6;
-    CHECK(particleSpacing_m(s) == doctest::Approx(5e-6));
+    CHECK(particleSpacing_m(s) == rel(5e-6, 1e-5));
     s.smoothing_length_m = 0.0;
     for (int i = 0; i < 10; ++i) {
         for (int j = 0; j < 10; ++j) addParticle(s, i * 3e-6, j * 3e-6, 0.0);
     }
-    CHECK(particleSpacing_m(s) == doctest::Approx(3e-6));
+    CHECK(particleSpacing_m(s) == rel(3e-6, 1e-5));
 }
 
 TEST_CASE("view: wall centroid, auto fit, and an explicit extent giving the same scale for different cells") {
     const Snapshot small = ringSnapshot(50e-6, 64, 20e-6, -10e-6), big = ringSnapshot(75e-6, 64);
     const WorldPoint c = wallCentroid(small);
-    CHECK(c.x_m == doctest::Approx(20e-6).epsilon(1e-9));
-    CHECK(c.y_m == doctest::Approx(-10e-6).epsilon(1e-9));
+    CHECK(c.x_m == rel(20e-6, 1e-9));
+    CHECK(c.y_m == rel(-10e-6, 1e-9));
     // Auto fit: bead reach + half the wall thickness, plus 10 %.
-    CHECK(fitHalfExtent_m(big, wallCentroid(big)) == doctest::Approx(1.1 * (75e-6 + 3e-6)));
+    CHECK(fitHalfExtent_m(big, wallCentroid(big)) == rel(1.1 * (75e-6 + 3e-6), 1e-5));
     RenderOptions options;
-    CHECK(computeViewTransform(small, options).pixels_per_m != doctest::Approx(computeViewTransform(big, options).pixels_per_m));
+    CHECK(computeViewTransform(small, options).pixels_per_m != rel(computeViewTransform(big, options).pixels_per_m, 1e-5));
     options.half_extent_m = 100e-6;
     CHECK(computeViewTransform(small, options).pixels_per_m == computeViewTransform(big, options).pixels_per_m);
     // Round trip world -> pixel -> world.
     const ViewTransform view = computeViewTransform(small, options);
     const PixelPoint p = view.toPixel(1e-6, 2e-6);
-    CHECK(view.toWorld(p.x_px, p.y_px).x_m == doctest::Approx(1e-6));
-    CHECK(view.toWorld(p.x_px, p.y_px).y_m == doctest::Approx(2e-6));
+    CHECK(view.toWorld(p.x_px, p.y_px).x_m == rel(1e-6, 1e-5));
+    CHECK(view.toWorld(p.x_px, p.y_px).y_m == rel(2e-6, 1e-5));
     CHECK(view.toPixel(0.0, 10e-6).y_px < view.toPixel(0.0, 0.0).y_px);  // +y is up in the image
 }
 
@@ -114,7 +116,7 @@ TEST_CASE("layout scales with the image height: fonts ~1/30 of it") {
     const FrameLayout large = computeFrameLayout(options);
     CHECK(small.font_px == 34);
     CHECK(large.font_px == 68);
-    CHECK(large.header.height == doctest::Approx(2.0 * small.header.height).epsilon(0.03));
+    CHECK(large.header.height == rel(2.0 * small.header.height, 0.03));
     options.show_labels = false;
     options.show_colour_bar = false;
     const FrameLayout bare = computeFrameLayout(options);
