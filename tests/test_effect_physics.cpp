@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "engine/geometry.hpp"
@@ -92,10 +93,10 @@ damping_N_s_m = 1e-4
     const double measured = -logSlope(t, peak);
     const double period = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
     MESSAGE("decay rate ", measured, " 1/s (", alpha, "), period ", period, " s (", 2 * kPi / omega, ")");
-    // 2 %: peaks sampled every 1/160 of a period (1e-3 relative error each), leapfrog's (omega dt)^2 ~ 1e-3 and
-    // the predicted velocity the dashpot sees. No dashpot gives 0, a negated one growth, gamma off by 2 fails
-    // by 50 % or more.
-    CHECK(measured == rel(alpha, 0.02));
+    // 1 %: peaks sampled every 1/330 of a period (2e-4 relative error each), leapfrog's (omega dt)^2 ~ 4e-4 and
+    // the predicted velocity the dashpot sees (measured +0.02 %). No dashpot gives 0, a negated one growth,
+    // gamma off by 2 fails by 50 % or more.
+    CHECK(measured == rel(alpha, 0.01));
     CHECK(period == rel(2 * kPi / std::sqrt(omega * omega - alpha * alpha), 0.01));
 }
 
@@ -114,12 +115,13 @@ rate_per_s = 1e5
     std::fill(w.fluid.vx.begin(), w.fluid.vx.end(), 1.0);
     std::fill(w.wall.vy.begin(), w.wall.vy.end(), -1.0);
     sim.run(2000);  // 10 us: one e-fold
-    // The leapfrog with the predicted velocity: per step v <- v (1 - c dt + (c dt)^2/2 ...), exp(-c t) to
-    // (c dt)^2 t c / 6 ~ 4e-8; 1e-5 relative. No damping gives 1 (+172 %), a negated one e^+1.
+    // The leapfrog damps with the predicted velocity, which departs from exp(-c dt) by ~(c dt)^2 / 2 per step:
+    // c t (c dt) / 2 = 2.5e-4 after c t = 1 (measured +2.5e-4); 1e-3 relative. No damping gives 1 (+172 %), a
+    // negated one e^+1.
     const double expected = std::exp(-1e5 * w.time_s);
     CHECK(w.time_s == rel(1e-5, 1e-9));
-    CHECK(w.fluid.vx[7] == rel(expected, 1e-5));
-    CHECK(w.wall.vy[3] == rel(-expected, 1e-5));
+    CHECK(w.fluid.vx[7] == rel(expected, 1e-3));
+    CHECK(w.wall.vy[3] == rel(-expected, 1e-3));
 }
 
 TEST_CASE("morris_viscosity: a shear wave's initial decay rate is nu k^2") {
@@ -205,15 +207,16 @@ threads = 1
 }
 
 TEST_CASE("wall_bending: the ring's flexural mode n = 2 rings at the thin-ring frequency") {
-    // The wall alone, started as r = R (1 + 0.02 cos 2 theta) at rest. Inextensible thin ring (the spring is
-    // 1e4 times stiffer): omega_n^2 = EI / (rho_l R^4) n^2 (n^2 - 1)^2 / (n^2 + 1) with EI = k_b l0 (MODEL §2.3:
-    // the beam estimate's inverse) and rho_l = m_w / l0; n = 2: omega = 5.1e5 rad/s, period 12.3 us. Without
-    // bending the ellipse has no restoring force at all (a string ring under no tension).
+    // The wall alone, started at rest as the mode r = R (1 + 0.02 cos 2 phi) with its beads at equal arc length
+    // and its rest lengths the actual bead spacings, so that only bending is out of balance (the scene's
+    // wall_mode keeps the angles equal instead, which stretches the chain by +-2 % and rings its extensional
+    // modes). Inextensible thin ring (the spring is 1e4 times stiffer): omega_n^2 = EI / (rho_l R^4)
+    // n^2 (n^2 - 1)^2 / (n^2 + 1) with EI = k_b l0 (MODEL §2.3: the beam estimate's inverse) and
+    // rho_l = m_w / l0; n = 2: omega = 5.1e5 rad/s, period 12.3 us. Without bending the ring has no restoring
+    // force at all (a string under no tension).
     Simulation sim = simulation(R"("wall_spring", "wall_bending", "leapfrog")", R"(
 [geometry]
 fluid_particles = 0
-wall_mode = 2
-wall_mode_amplitude = 0.02
 [numerics]
 dt_s = 5e-9
 threads = 1
@@ -221,31 +224,59 @@ threads = 1
 stiffness_N_m_rad = 9.2e-8
 )");
     World& w = sim.world();
-    const double l0 = w.wall.rest_length_m[0], kb = 9.2e-8, m = w.wall.bead_mass_kg, r0 = 75e-6;
-    const double omega = std::sqrt(kb * l0 / (m / l0 * std::pow(r0, 4)) * 4 * 9 / 5);
-    // Elongation of the ring: bead 0 (theta = 0) against the mean radius; the breathing mode cancels out.
+    const std::size_t n = w.wall.size();
+    const double r0 = 75e-6, amp = 0.02;
+    {
+        // Equal arc length along r(phi), from a fine polyline.
+        const int fine = 200000;
+        std::vector<double> s(fine + 1, 0.0);
+        auto at = [&](double phi) {
+            const double r = r0 * (1 + amp * std::cos(2 * phi));
+            return std::pair{r * std::cos(phi), r * std::sin(phi)};
+        };
+        for (int i = 1; i <= fine; ++i) {
+            const auto [x0, y0] = at(2 * kPi * (i - 1) / fine);
+            const auto [x1, y1] = at(2 * kPi * i / fine);
+            s[static_cast<std::size_t>(i)] = s[static_cast<std::size_t>(i) - 1] + std::hypot(x1 - x0, y1 - y0);
+        }
+        std::size_t i = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const double target = s.back() * static_cast<double>(k) / static_cast<double>(n);
+            while (s[i + 1] < target) ++i;
+            const double phi = 2 * kPi * (static_cast<double>(i) + (target - s[i]) / (s[i + 1] - s[i])) / fine;
+            std::tie(w.wall.x[k], w.wall.y[k]) = at(phi);
+        }
+        for (std::size_t k = 0; k < n; ++k)
+            w.wall.rest_length_m[k] =
+                std::hypot(w.wall.x[(k + 1) % n] - w.wall.x[k], w.wall.y[(k + 1) % n] - w.wall.y[k]);
+    }
+    double l0 = 0;
+    for (double l : w.wall.rest_length_m) l0 += l / static_cast<double>(n);
+    const double kb = 9.2e-8, m = w.wall.bead_mass_kg, radius = static_cast<double>(n) * l0 / (2 * kPi);
+    const double omega = std::sqrt(kb * l0 / (m / l0 * std::pow(radius, 4)) * 4 * 9 / 5);
+    // Elongation of the ring: bead 0 (phi = 0) against the mean radius; the breathing mode cancels out.
     auto elongation = [&] {
         double mean = 0;
-        for (std::size_t k = 0; k < w.wall.size(); ++k) mean += std::hypot(w.wall.x[k], w.wall.y[k]);
-        mean /= static_cast<double>(w.wall.size());
+        for (std::size_t k = 0; k < n; ++k) mean += std::hypot(w.wall.x[k], w.wall.y[k]);
+        mean /= static_cast<double>(n);
         return std::hypot(w.wall.x[0], w.wall.y[0]) / mean - 1;
     };
-    std::vector<double> crossings;
+    std::vector<double> rising;  // times it crosses 0 upwards: one per period
     double e_prev = elongation(), e_max = std::abs(e_prev);
-    for (int i = 0; i < 6000; ++i) {  // 30 us: almost 2.5 periods
+    for (int i = 0; i < 10000; ++i) {  // 50 us: four periods
         sim.step();
         const double e = elongation();
         e_max = std::max(e_max, std::abs(e));
-        if ((e < 0) != (e_prev < 0)) crossings.push_back(w.time_s - w.dt_s * e / (e - e_prev));
+        if (e >= 0 && e_prev < 0) rising.push_back(w.time_s - w.dt_s * e / (e - e_prev));
         e_prev = e;
     }
-    REQUIRE(crossings.size() >= 4);
-    const double period = 2 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    REQUIRE(rising.size() >= 3);
+    const double period = (rising.back() - rising.front()) / static_cast<double>(rising.size() - 1);
     MESSAGE("n = 2 period ", period, " s against ", 2 * kPi / omega, " s; largest elongation ", e_max);
-    // 2 %: the discrete ring (N = 100, curvature error ~ (n/N)^2) and the mode's small amplitude (0.02); no
+    // 2 %: the discrete ring (N = 100, curvature error ~ (n/N)^2) and the mode's finite amplitude (0.02); no
     // bending gives no crossing, a negated stiffness an unstable ring, k_b off by 2 a period off by 29 %.
     CHECK(period == rel(2 * kPi / omega, 0.02));
-    CHECK(e_max <= 0.021);  // conservative: the amplitude never grows
+    CHECK(e_max <= 1.05 * amp);  // the amplitude never grows
 }
 
 TEST_CASE("wall_wall_repulsion: two facing wall segments driven together stop short of each other") {
@@ -340,7 +371,7 @@ epsilon = 0.3
     MESSAGE("neighbour sum ", shepard, ": particle a moves ", (f.x[a] - x0[a]) / dt, " dt v");
     REQUIRE(shepard > 0.5);  // a full neighbourhood: XSPH takes away 0.3 x that of a's own step
     // Relative 1e-9: round-off of x + dt v (x ~ 1e-5 m, dt v ~ 1e-9 m) leaves ~1e-12 of the displacement.
-    // Without XSPH particle a moves the full dt v (+20 %) and the neighbours 0; negated, 0.8 dt v more.
+    // Without XSPH particle a moves the full dt v (+26 %) and the neighbours 0; negated, 1.21 dt v (+52 %).
     CHECK(f.x[a] - x0[a] == rel(expected[a], 1e-9));
     std::size_t nearest = a == 0 ? 1 : 0;
     for (std::size_t b = 0; b < f.size(); ++b)

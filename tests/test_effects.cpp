@@ -406,5 +406,5 @@ TEST_CASE("osmotic_transport: dM = rho_w Lp A_w (Psi_e - P_T - Pi) dt, spread un
     // cap fails by 900 % in the flux and 0.9 % in the mass.
     CHECK(small.integrated_flux_kg == rel(1e-3 * 2e-12));
     CHECK(small.fluid.mass[0] == rel(1e-12 * 1.001));
-    CHECK(small.fluid.rho[0] == rel(1000 * 1.001));
+    CHECK(small.fluid.rho[0] == rel(w.fluid.rho[0] * 1.001));
 }
