@@ -89,7 +89,7 @@ def list_tests(build_dir):
     tests = []
     for t in json.loads(out)["tests"]:
         props = {p["name"]: p["value"] for p in t.get("properties", [])}
-        if "hard" in props.get("LABELS", []):
+        if "hard" in props.get("LABELS", []) or "command" not in t:
             continue
         tests.append({"name": t["name"], "command": t["command"], "cwd": props.get("WORKING_DIRECTORY"),
                       "env": props.get("ENVIRONMENT", [])})
@@ -182,11 +182,13 @@ def main():
             if text.count(orig + "\n") != 1:
                 sys.exit(f"mutant {m}: '{orig.strip()}' is not a line found exactly once in {f}; update {args.table}")
     configure(src_dir, build_dir)
-    tests = list_tests(build_dir)
-    targets = targets_of(tests, build_dir)
-    ok, out = build(build_dir, targets, args.jobs)
+    # Everything once (ctest discovers the doctest cases of a program only once it is built), then per mutant
+    # only the programs the fast tests run.
+    ok, out = build(build_dir, ["all"], args.jobs)
     if not ok:
         sys.exit("the unmutated tree does not build:\n" + out)
+    tests = list_tests(build_dir)
+    targets = targets_of(tests, build_dir)
     fast, slow = baseline(tests, args.scratch, digest, args.timeout, args.jobs)
     by_name = {t["name"]: t for t in tests}
     log(f"{len(fast)} fast tests ({len(slow)} not fast), {len(chosen)} mutants")
