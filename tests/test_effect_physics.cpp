@@ -484,7 +484,8 @@ reference_mass_kg = )";
     for (double& l0 : w.wall.rest_length_m) l0 /= 1.02;
     auto neoHookean = [&](std::size_t k) {
         const std::size_t k1 = (k + 1) % w.wall.size();
-        const double lambda = std::hypot(w.wall.x[k1] - w.wall.x[k], w.wall.y[k1] - w.wall.y[k]) / w.wall.rest_length_m[k];
+        const double lambda =
+            std::hypot(w.wall.x[k1] - w.wall.x[k], w.wall.y[k1] - w.wall.y[k]) / w.wall.rest_length_m[k];
         return 80e6 * 6e-6 * 100e-6 * (lambda - std::pow(lambda, -3));
     };
     const double factor = 1.5;  // 1 + beta (1 - 0.5)
@@ -521,7 +522,8 @@ interval_steps = 1
     for (double& m : w.fluid.mass) m *= 0.6;
     sim.step();
     // Relative 1e-12: one product; no contraction gives +17 %, a negated coefficient +29 %.
-    for (std::size_t k : {std::size_t{0}, std::size_t{37}}) CHECK(w.wall.rest_length_m[k] == rel(fresh[k] * (1 - 0.364 * 0.4)));
+    for (std::size_t k : {std::size_t{0}, std::size_t{37}})
+        CHECK(w.wall.rest_length_m[k] == rel(fresh[k] * (1 - 0.364 * 0.4)));
 }
 
 TEST_CASE("turgor_law: the controller shortens the wall by gain (P_target - P_T) R / (E' t_w) per update") {

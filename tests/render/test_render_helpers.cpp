@@ -97,7 +97,8 @@ TEST_CASE("view: wall centroid, auto fit, and an explicit extent giving the same
     // Auto fit: bead reach + half the wall thickness, plus 10 %.
     CHECK(fitHalfExtent_m(big, wallCentroid(big)) == rel(1.1 * (75e-6 + 3e-6), 1e-5));
     RenderOptions options;
-    CHECK(computeViewTransform(small, options).pixels_per_m != rel(computeViewTransform(big, options).pixels_per_m, 1e-5));
+    CHECK(computeViewTransform(small, options).pixels_per_m !=
+          rel(computeViewTransform(big, options).pixels_per_m, 1e-5));
     options.half_extent_m = 100e-6;
     CHECK(computeViewTransform(small, options).pixels_per_m == computeViewTransform(big, options).pixels_per_m);
     // Round trip world -> pixel -> world.
