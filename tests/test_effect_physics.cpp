@@ -166,12 +166,14 @@ viscosity_Pa_s = 1e-2
     CHECK(ax_max <= 1e-9 * nu_k2 * u);
 }
 
-TEST_CASE("pressure and continuity_density: a sound wave's initial rates, c0^2 d(rho)/dx and -rho0 dv/dx") {
+TEST_CASE("pressure, continuity_density, morris_viscosity together: a sound wave's initial rates") {
     // A plane wave in the lattice: rho = rho0 (1 + d cos kx), v_x = U cos kx. Linear acoustics gives
-    // a_x = -(1/rho0) dP/dx = (K/rho0) rho0 d k sin kx / rho0 = K d k sin kx / rho0 (MODEL §2.6:
-    // P = K(rho/rho0 - 1)) and d rho/dt = -rho0 dv_x/dx = rho0 U k sin kx (MODEL §2.7). Measured like the shear
-    // wave, on the interior.
-    Simulation sim = simulation(R"("continuity_density", "pressure", "leapfrog")", R"(
+    // a_x = -(1/rho0) dP/dx = K d k sin kx / rho0 (MODEL §2.6: P = K(rho/rho0 - 1)) and
+    // d rho/dt = -rho0 dv_x/dx = rho0 U k sin kx (MODEL §2.7); the viscous term adds a_x = -nu k^2 U cos kx
+    // (MODEL §2.9). The three run in one fused pair pass, each registered by its effect. The pressure term is
+    // odd in x and the viscous one even, so on the lattice (symmetric about x = 0) the projections on sin kx
+    // and cos kx separate them exactly. Measured like the shear wave, on the interior.
+    Simulation sim = simulation(R"("continuity_density", "pressure", "morris_viscosity", "leapfrog")", R"(
 [geometry]
 fluid_spacing_m = 2.5e-6
 smoothing_ratio = 2.0
@@ -180,7 +182,7 @@ dt_s = 1e-10
 threads = 1
 )");
     World& w = sim.world();
-    const double k = 2 * kPi / 100e-6, d = 1e-4, u = 1e-2, rho0 = 1000, bulk = 20e6;
+    const double k = 2 * kPi / 100e-6, d = 1e-4, u = 1e-2, rho0 = 1000, bulk = 20e6, nu = 1e-2 / rho0;
     for (std::size_t a = 0; a < w.fluid.size(); ++a) {
         const double c = std::cos(k * w.fluid.x[a]);
         w.fluid.rho[a] = rho0 * (1 + d * c);
@@ -189,21 +191,24 @@ threads = 1
     double edge = 0;
     for (std::size_t a = 0; a < w.fluid.size(); ++a) edge = std::max(edge, std::hypot(w.fluid.x[a], w.fluid.y[a]));
     sim.step();
-    double as = 0, rs = 0, ss = 0;
+    double as = 0, ac = 0, rs = 0, ss = 0, cc = 0;
     for (std::size_t a = 0; a < w.fluid.size(); ++a) {
         if (std::hypot(w.fluid.x[a], w.fluid.y[a]) > edge - 2.5 * w.smoothing_length_m) continue;
-        const double sn = std::sin(k * w.fluid.x[a]);
+        const double sn = std::sin(k * w.fluid.x[a]), cs = std::cos(k * w.fluid.x[a]);
         as += w.fluid.ax_prev[a] * sn;
+        ac += w.fluid.ax_prev[a] * cs;
         rs += w.fluid.drho_prev[a] * sn;
         ss += sn * sn;
+        cc += cs * cs;
     }
-    const double accel = as / ss, drho = rs / ss;
+    const double accel = as / ss, drho = rs / ss, viscous = -ac / cc / u;
     MESSAGE("pressure: a = ", accel, " m/s^2 (", bulk / rho0 * d * k, "), continuity: drho/dt = ", drho, " (",
-            rho0 * u * k, ")");
+            rho0 * u * k, "), viscous rate ", viscous, " 1/s (", nu * k * k, ")");
     // 3 %: the same kernel-smoothing and lattice errors as the shear wave (a first derivative: smaller). A
     // missing term gives 0, a negated one -100 %.
     CHECK(accel == rel(bulk / rho0 * d * k, 0.03));
     CHECK(drho == rel(rho0 * u * k, 0.03));
+    CHECK(viscous == rel(nu * k * k, 0.03));
 }
 
 TEST_CASE("wall_bending: the ring's flexural mode n = 2 rings at the thin-ring frequency") {
