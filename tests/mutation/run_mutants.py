@@ -10,14 +10,16 @@ Fast tests: every ctest test without the `hard` label that passes on the unmutat
 --timeout seconds (measured once, in the baseline run, and kept in the scratch directory until the sources
 change). Each test of a mutant gets the same bound, so a mutant that hangs a test is killed by the timeout.
 
-Usage: tests/mutation/run_mutants.py [--only ID,ID] [--quick] [--scratch DIR] [--timeout S] [--jobs N]
-       [--table FILE] [--markdown]
+Usage: tests/mutation/run_mutants.py [--only ID,ID] [--quick] [--tests REGEX] [--scratch DIR] [--timeout S]
+       [--jobs N] [--table FILE] [--markdown]
+--tests restricts the fast tests (e.g. to one file's cases, to see whether they alone kill each mutant).
 """
 import argparse
 import concurrent.futures
 import hashlib
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -129,10 +131,15 @@ def build(build_dir, targets, jobs):
 
 def baseline(tests, scratch, digest, timeout, jobs):
     cache = scratch / "baseline.json"
+    names = sorted(t["name"] for t in tests)
     if cache.exists():
         data = json.loads(cache.read_text())
         if data.get("digest") == digest and data.get("timeout") == timeout:
-            return data["fast"], data["slow"]
+            known = {f["name"]: f for f in data["fast"] + data["slow"]}
+            if all(n in known for n in names):  # a subset of an earlier baseline: reuse it
+                fast = [f for f in data["fast"] if f["name"] in set(names)]
+                slow = [s for s in data["slow"] if s["name"] in set(names)]
+                return fast, slow
     log(f"baseline: running {len(tests)} tests on the unmutated tree (bound {timeout:.0f} s each)")
     fast, slow = [], []
 
@@ -146,6 +153,7 @@ def baseline(tests, scratch, digest, timeout, jobs):
         list(pool.map(one, tests))
     fast.sort(key=lambda x: x["seconds"])
     cache.write_text(json.dumps({"digest": digest, "timeout": timeout, "fast": fast, "slow": slow}, indent=1))
+    # (a run over a subset of the tests overwrites the cache with that subset)
     return fast, slow
 
 
@@ -159,6 +167,7 @@ def main():
     ap.add_argument("--timeout", type=float, default=60.0, help="bound of each test [s] (a fast test: 60)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--markdown", action="store_true", help="print the result table as Markdown")
+    ap.add_argument("--tests", default="", help="only the fast tests whose name matches this regular expression")
     args = ap.parse_args()
 
     mutants = read_table(args.table)
@@ -187,7 +196,7 @@ def main():
     ok, out = build(build_dir, ["all"], args.jobs)
     if not ok:
         sys.exit("the unmutated tree does not build:\n" + out)
-    tests = list_tests(build_dir)
+    tests = [t for t in list_tests(build_dir) if re.search(args.tests, t["name"])]
     targets = targets_of(tests, build_dir)
     fast, slow = baseline(tests, args.scratch, digest, args.timeout, args.jobs)
     by_name = {t["name"]: t for t in tests}
