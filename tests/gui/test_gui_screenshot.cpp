@@ -11,6 +11,9 @@
 #include <string>
 
 #include "app/gui/gui_style.hpp"
+#include "../si_approx.hpp"
+
+using cellsim::test::rel;
 
 namespace {
 
@@ -74,8 +77,8 @@ TEST_CASE("gui: 60 frames under Xvfb with a screenshot showing the controls and 
     CHECK(panel > panel_total / 5);
     REQUIRE(dark > 5000);
     // A ring drawn about the middle of the picture area has its dark pixels centred there.
-    CHECK(sum_x / dark == doctest::Approx(0.5 * (left + right)).epsilon(0.25));
-    CHECK(sum_y / dark == doctest::Approx(0.5 * (top + bottom)).epsilon(0.25));
+    CHECK(sum_x / dark == rel(0.5 * (left + right), 0.25));
+    CHECK(sum_y / dark == rel(0.5 * (top + bottom), 0.25));
 }
 
 TEST_CASE("gui: without a display it prints one line naming the headless commands and exits 2") {
