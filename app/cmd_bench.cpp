@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/command_status.hpp"
 #include "app/commands.hpp"
 #include "app/scene_paths.hpp"
 #include "engine/input_error.hpp"
@@ -166,12 +167,7 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     tp->add_option("--out", *out, "output directory (throughput.csv)")->required();
     return [tp, quick, repeat, out, accuracy]() -> int {
         if (!tp->parsed()) return accuracy();
-        try {
-            return throughput(*quick, *repeat, *out);
-        } catch (const InputError& e) {
-            std::cerr << "cellsim bench: error: " << e.what() << "\n";
-            return 2;
-        }
+        return runCommand("bench throughput", [&] { return throughput(*quick, *repeat, *out); });
     };
 }
 

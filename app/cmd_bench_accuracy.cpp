@@ -21,6 +21,8 @@
 #include <limits>
 #include <sstream>
 
+#include "app/child_process.hpp"
+#include "app/command_status.hpp"
 #include "app/commands.hpp"
 #include "app/scene_paths.hpp"
 #include "engine/input_error.hpp"
@@ -596,8 +598,7 @@ int benchAccuracy(bool quick, const std::string& out_dir) {
     writeFileAtomic((out / "accuracy.csv").string(), csv(results, dried));
     writeFileAtomic((out / "pareto.gp").string(), gnuplotScript(results, dried));
     std::printf("wrote %s\nwrote %s\n", (out / "accuracy.csv").c_str(), (out / "pareto.gp").c_str());
-    const std::string plot = "cd '" + out.string() + "' && gnuplot pareto.gp > gnuplot.log 2>&1";
-    if (std::system(plot.c_str()) == 0) std::printf("wrote %s\n", (out / "pareto.png").c_str());
+    if (runProgram({"gnuplot", "pareto.gp"}, out, out / "gnuplot.log") == 0) std::printf("wrote %s\n", (out / "pareto.png").c_str());
     else std::fprintf(stderr, "bench: gnuplot failed or is missing (see %s); the CSV and script are written\n",
                       (out / "gnuplot.log").c_str());
     printTable(results, fits);
@@ -618,16 +619,8 @@ std::function<int()> addBenchAccuracyCommand(CLI::App& bench) {
     acc->add_flag("--quick", *quick, "two coarse points, fresh cell only (under a minute; for CI)");
     acc->add_option("--out", *out, "output directory: accuracy.csv, pareto.gp, pareto.png")->required();
     return [acc, quick, out]() -> int {
-        if (!acc->parsed()) return 2;
-        try {
-            return benchAccuracy(*quick, *out);
-        } catch (const InputError& e) {
-            std::cerr << "cellsim bench accuracy: error: " << e.what() << "\n";
-            return 2;
-        } catch (const std::exception& e) {
-            std::cerr << "cellsim bench accuracy: failed: " << e.what() << "\n";
-            return 3;
-        }
+        if (!acc->parsed()) return kExitInput;
+        return runCommand("bench accuracy", [&] { return benchAccuracy(*quick, *out); });
     };
 }
 

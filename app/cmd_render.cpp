@@ -8,8 +8,12 @@
 #include <sstream>
 #include <thread>
 
+#include "app/command_status.hpp"
 #include "app/commands.hpp"
 #include "app/frame_export.hpp"
+#include "app/frame_manifest.hpp"
+#include "app/option_checks.hpp"
+#include "app/output_folder.hpp"
 #include "app/progress.hpp"
 #include "app/scene_paths.hpp"
 #include "engine/input_error.hpp"
@@ -26,6 +30,9 @@ namespace cellsim::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The frame names have six digits.
+constexpr double kMaxFrames = 1e6;
 
 struct RenderArgs {
     std::string scene, out, size = "1024x1024", field = "pressure", preset;
@@ -44,25 +51,34 @@ int renderScene(const RenderArgs& a) {
     parseSize(a.size, options.width_px, options.height_px);
     options.field = fieldFromName(a.field);
     Runner runner(std::move(scene));
-    std::error_code ec;
-    fs::create_directories(a.out, ec);
-    if (ec || !fs::is_directory(a.out)) throw InputError("--out " + a.out + ": cannot create directory");
+    const double dt_s = runner.sim().world().dt_s;
+    requireAtLeastOneStep(a.every_s, dt_s, "--every");
+    requireAtLeastOneStep(a.vtk_every_s, dt_s, "--vtk-every");
+    if (a.until_s > 0 && a.until_s / a.every_s > kMaxFrames) {
+        std::ostringstream o;
+        o.precision(4);
+        o << "--until " << a.until_s << " s with --every " << a.every_s << " s would write " << a.until_s / a.every_s
+          << " frames, more than " << kMaxFrames << "; expected a larger --every";
+        throw InputError(o.str());
+    }
+
+    OutputFolder folder(a.out, "render");
+    const std::size_t old = folder.clearMatching("frame_", {".png"}) + folder.clear({"manifest.csv"}) +
+                            folder.clearMatching("cellsim", {".pvd", ".vtp"});
+    if (old > 0) std::fprintf(stderr, "cellsim render: removed %zu files of an earlier render in %s\n", old, a.out.c_str());
     const fs::path out(a.out);
 
+    FrameManifest manifest((out / "manifest.csv").string());  // outlives the exporter that adds to it
     FrameExporter exporter(options);
     std::unique_ptr<VtkSeries> vtk;
     if (a.vtk_every_s > 0) vtk = std::make_unique<VtkSeries>(a.out, "cellsim");
-    std::ostringstream manifest;
-    manifest.precision(17);
-    manifest << "file,t_s,turgor_Pa,X_over_X0\n";
     int frame = 0;
     double next_vtk = 0;
     auto emit = [&]() {
         const Snapshot s = runner.snapshot();
         char name[32];
         std::snprintf(name, sizeof name, "frame_%06d.png", frame++);
-        manifest << name << ',' << s.time_s << ',' << s.turgor_Pa << ',' << s.moisture_ratio << '\n';
-        exporter.enqueue(s, out / name);
+        exporter.enqueue(s, out / name, [&manifest, line = FrameManifest::line(name, s)] { manifest.add(line); });
         if (vtk && s.time_s >= next_vtk * (1 - 1e-9)) {
             vtk->write(s);
             next_vtk += a.vtk_every_s;
@@ -91,7 +107,7 @@ int renderScene(const RenderArgs& a) {
     }
     progress.finish();
     exporter.flush();
-    writeFileAtomic((out / "manifest.csv").string(), manifest.str());
+    folder.complete();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "%d frames (%dx%d, %s) in %.2f s wall: %.1f frames/s\n", frame, options.width_px,
                  options.height_px, a.field.c_str(), wall, frame / wall);
@@ -109,7 +125,7 @@ Snapshot steadySnapshot(const std::string& scene_name) {
     Runner runner(loadScene(resolveScene(scene_name)));
     while (runner.advance(RunTarget{-1, true})) {
     }
-    if (!runner.healthy()) throw std::runtime_error(scene_name + ": " + runner.failure().message);
+    if (!runner.healthy()) throw RunUnstable(scene_name + ": " + runner.failure().message);
     return runner.snapshot();
 }
 
@@ -121,11 +137,8 @@ int figure3(const FigureArgs& a) {
     render::RenderOptions options;
     parseSize(a.size, options.width_px, options.height_px);
     options.field = fieldFromName(a.field);
-    loadScene(resolveScene(a.fresh));  // validate both before the long runs
-    loadScene(resolveScene(a.dried));
-    std::error_code ec;
-    fs::create_directories(a.out, ec);
-    if (ec || !fs::is_directory(a.out)) throw InputError("--out " + a.out + ": cannot create directory");
+    for (const std::string& name : {a.fresh, a.dried}) Simulation check{loadScene(resolveScene(name))};  // both valid before the runs
+    OutputFolder folder(a.out, "figure3");
     const auto start = std::chrono::steady_clock::now();
     std::fprintf(stderr, "figure3: running %s and %s to steady state (two threads)...\n", a.fresh.c_str(), a.dried.c_str());
     Snapshot fresh, dried;
@@ -139,7 +152,7 @@ int figure3(const FigureArgs& a) {
     });
     fresh = steadySnapshot(a.fresh);
     t.join();
-    if (!error.empty()) throw std::runtime_error(error);
+    if (!error.empty()) throw RunUnstable(error);
     render::HeadlessRenderer renderer;
     const render::RenderOptions shared = render::sharedPanelOptions(fresh, dried, options);
     const fs::path out(a.out);
@@ -150,21 +163,9 @@ int figure3(const FigureArgs& a) {
     std::fprintf(stderr, "figure3: fresh X/X0 %.3f, dried X/X0 %.3f, A/A0 %.3f; %.1f s wall\n", fresh.moisture_ratio,
                  dried.moisture_ratio, dried.area_ratio,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    folder.complete();
     for (const char* f : {"fresh.png", "dried.png", "figure3.png"}) std::printf("wrote %s\n", (out / f).c_str());
     return 0;
-}
-
-template <class F>
-int guarded(const char* command, F&& f) {
-    try {
-        return f();
-    } catch (const InputError& e) {
-        std::cerr << "cellsim " << command << ": error: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "cellsim " << command << ": failed: " << e.what() << "\n";
-        return 3;
-    }
 }
 
 }  // namespace
@@ -173,22 +174,21 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     auto a = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "run a scene headless and write PNG frames scheduled by simulated time");
     cmd->add_option("--scene", a->scene, "scene file or name")->required();
-    auto* until = cmd->add_option("--until", a->until_s, "stop at this simulated time [s]")->check(CLI::PositiveNumber);
+    auto* until = cmd->add_option("--until", a->until_s, "stop at this simulated time [s]")->check(positiveSeconds(kMaxSimulatedTime_s));
     auto* steady = cmd->add_flag("--steady", a->steady, "run the whole protocol");
     until->excludes(steady);
-    cmd->add_option("--every", a->every_s, "simulated time between frames [s]")->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--every", a->every_s, "simulated time between frames [s]")->capture_default_str()->check(positiveSeconds(kMaxSimulatedTime_s));
     cmd->add_option("--size", a->size, "frame size WIDTHxHEIGHT [px]")->capture_default_str();
     cmd->add_option("--field", a->field, "particle colour: pressure, density, speed, mass")->capture_default_str();
     cmd->add_option("--preset", a->preset, "accuracy preset: classroom, balanced or publication (docs/accuracy.md)");
     cmd->add_option("--param", a->params, "override a parameter: table.key=value (repeatable)");
-    cmd->add_option("--vtk-every", a->vtk_every_s, "also write VTK files (ParaView) this often [s]")->check(CLI::PositiveNumber);
+    cmd->add_option("--vtk-every", a->vtk_every_s, "also write VTK files (ParaView) this often [s]")->check(positiveSeconds(kMaxSimulatedTime_s));
     cmd->add_option("--out", a->out, "output directory (frame_000000.png ..., manifest.csv)")->required();
     return [a]() -> int {
-        if (a->until_s < 0 && !a->steady) {
-            std::cerr << "cellsim render: give --until SECONDS or --steady\n";
-            return 2;
-        }
-        return guarded("render", [&] { return renderScene(*a); });
+        return runCommand("render", [&] {
+            if (a->until_s < 0 && !a->steady) throw InputError("give --until SECONDS or --steady");
+            return renderScene(*a);
+        });
     };
 }
 
@@ -200,7 +200,7 @@ std::function<int()> addFigure3Command(CLI::App& app) {
     cmd->add_option("--field", a->field, "particle colour: pressure, density, speed, mass")->capture_default_str();
     cmd->add_option("--fresh", a->fresh, "scene of the fresh cell")->capture_default_str();
     cmd->add_option("--dried", a->dried, "scene whose final state is the dried cell")->capture_default_str();
-    return [a]() -> int { return guarded("figure3", [&] { return figure3(*a); }); };
+    return [a]() -> int { return runCommand("figure3", [&] { return figure3(*a); }); };
 }
 
 }  // namespace cellsim::app

@@ -7,7 +7,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/command_status.hpp"
 #include "app/commands.hpp"
+#include "app/option_checks.hpp"
+#include "app/output_folder.hpp"
+#include "app/state_overrides.hpp"
 #include "app/progress.hpp"
 #include "app/scene_paths.hpp"
 #include "engine/input_error.hpp"
@@ -35,6 +39,9 @@ struct RunArgs {
 int runScene(const RunArgs& a) {
     namespace fs = std::filesystem;
     const auto wall_start = std::chrono::steady_clock::now();
+    // Every input and path is checked before anything runs or is written.
+    if (!a.load_state.empty()) requireInputFile(a.load_state, "--load-state");
+    if (!a.save_state.empty()) requireOutputFilePath(a.save_state, "--save-state");
     Scene scene = loadScene(resolveScene(a.scene));
     if (!a.preset.empty()) applyPreset(scene, a.preset);
     for (const auto& p : a.params) applyOverride(scene, p);
@@ -43,17 +50,22 @@ int runScene(const RunArgs& a) {
     if (!scene.preset.empty() && !a.params.empty())
         std::fprintf(stderr, "preset %s: the --param changes were applied over it; its measured numbers may not hold\n",
                      scene.preset.c_str());
+    const Scene wanted = scene;
     Runner runner(std::move(scene), SimulationOptions{a.allow_unstable_dt});
-    if (!a.load_state.empty()) runner.load(a.load_state);
+    if (!a.load_state.empty()) {
+        runner.load(a.load_state);
+        applySceneOverState(runner, wanted, a.params);
+    }
     Simulation& sim = runner.sim();
     const RunTarget target{a.until_s, a.steady};
     if (target.reached(sim, runner.protocol()))
         throw InputError("--until " + std::to_string(a.until_s) + " s: the loaded state is already at t = " +
                          std::to_string(sim.world().time_s) + " s");
+    requireAtLeastOneStep(a.vtk_every_s, sim.world().dt_s, "--vtk-every");
 
-    std::error_code ec;
-    fs::create_directories(a.out, ec);
-    if (ec || !fs::is_directory(a.out)) throw InputError("--out " + a.out + ": cannot create directory");
+    OutputFolder folder(a.out, "run");
+    folder.clear({"timeseries.csv", "stages.csv", "summary.json", "last_good.state"});
+    folder.clearMatching("cellsim", {".pvd", ".vtp"});
     const fs::path out(a.out);
 
     const StepBudget budget = sim.stepBudget();
@@ -132,6 +144,7 @@ int runScene(const RunArgs& a) {
     std::fprintf(stderr, "%s: %llu steps, %.3g s simulated, %.2f s wall, turgor %.4g Pa, steady %s\n",
                  sim.scene().name.c_str(), static_cast<unsigned long long>(sim.world().step), sim.world().time_s,
                  info.wall_time_s, m.turgor_Pa, info.steady ? "yes" : "no");
+    folder.complete();
     for (const auto& w : written) std::printf("wrote %s\n", w.c_str());
     return status;
 }
@@ -143,7 +156,7 @@ std::function<int()> addRunCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("run", "run a scene headless and write timeseries.csv, stages.csv, summary.json");
     cmd->add_option("--scene", args->scene, "scene file, or a name such as fresh_cell (see `cellsim scenes`)")->required();
     auto* until = cmd->add_option("--until", args->until_s, "stop at this simulated time since the scene began [s]")
-                      ->check(CLI::PositiveNumber);
+                      ->check(positiveSeconds(kMaxSimulatedTime_s));
     auto* steady = cmd->add_flag("--steady", args->steady, "run the whole protocol, each stage to its end (steady state)");
     until->excludes(steady);
     cmd->add_option("--preset", args->preset,
@@ -151,24 +164,18 @@ std::function<int()> addRunCommand(CLI::App& app) {
     cmd->add_option("--param", args->params, "override a parameter: table.key=value (repeatable)");
     cmd->add_option("--out", args->out, "output directory (created)")->required();
     cmd->add_option("--vtk-every", args->vtk_every_s, "also write VTK files for ParaView this often [s]")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveSeconds(kMaxSimulatedTime_s));
     cmd->add_option("--save-state", args->save_state, "write the final state here (binary, versioned, checksummed)");
     cmd->add_option("--load-state", args->load_state,
                     "continue from a state saved by --save-state; --until stays the time since the scene began");
     cmd->add_flag("--allow-unstable-dt", args->allow_unstable_dt,
                   "run even when dt exceeds the stability limit (to test the health monitors)");
     return [cmd, args]() -> int {
-        if (args->until_s < 0 && !args->steady) {
-            std::cerr << "cellsim run: give --until SECONDS or --steady\n";
-            return 2;
-        }
         (void)cmd;
-        try {
+        return runCommand("run", [&] {
+            if (args->until_s < 0 && !args->steady) throw InputError("give --until SECONDS or --steady");
             return runScene(*args);
-        } catch (const InputError& e) {
-            std::cerr << "cellsim run: error: " << e.what() << "\n";
-            return 2;
-        }
+        });
     };
 }
 

@@ -17,7 +17,11 @@
 #include <sstream>
 #include <thread>
 
+#include "app/child_process.hpp"
+#include "app/command_status.hpp"
 #include "app/commands.hpp"
+#include "app/option_checks.hpp"
+#include "app/output_folder.hpp"
 #include "app/scene_paths.hpp"
 #include "engine/input_error.hpp"
 #include "engine/output/atomic_file.hpp"
@@ -26,6 +30,7 @@
 #include "engine/runner.hpp"
 #include "engine/state_file.hpp"
 #include "engine/scene.hpp"
+#include "engine/state_archive.hpp"
 #include "engine/sweep.hpp"
 #ifdef CELLSIM_HAVE_RENDER
 #include "render/headless_renderer.hpp"
@@ -39,6 +44,9 @@ namespace cellsim::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// In a sweep's folder: which scene file its states were run from (a rerun resumes only the same one).
+constexpr const char* kSweepInputName = "sweep_input.txt";
 
 struct SweepArgs {
     std::string scene, out, emit_jobs;
@@ -72,10 +80,10 @@ void runBranchedState(const Scene& scene, const std::string& dir, int jobs) {
                          end.on_branch ? " (its branch)" : "", end.record.label.c_str());
         });
     } catch (const BranchedRunFailure& e) {
-        if (e.last_good.empty()) throw std::runtime_error(dir + ": " + e.what());
+        if (e.last_good.empty()) throw RunUnstable(dir + ": " + e.what());
         const std::string state = lastGoodFile(dir);
         writeStateFile(state, e.last_good);
-        throw std::runtime_error(dir + ": " + e.what() + "; last good state saved to " + state);
+        throw RunUnstable(dir + ": " + e.what() + "; last good state saved to " + state);
     }
     writeFileAtomic((fs::path(dir) / "stages.csv").string(), stagesCsv(r.records, r.height_m));
     std::fprintf(stderr, "  %llu steps: %llu on the drying path, %llu on the branches\n",
@@ -98,8 +106,7 @@ void runState(const Scene& scene, const std::string& dir, int jobs) {
                     stagesCsv(runner.protocol().records(), runner.sim().world().height_m));
     if (!runner.healthy()) {
         writeStateFile(lastGoodFile(dir), runner.lastGoodState());
-        throw std::runtime_error(dir + ": " + runner.failure().message + "; last good state saved to " +
-                                 lastGoodFile(dir));
+        throw RunUnstable(dir + ": " + runner.failure().message + "; last good state saved to " + lastGoodFile(dir));
     }
 }
 
@@ -121,26 +128,43 @@ std::vector<Scene> stateScenes(const Scene& scene) {
     return out;
 }
 
-void runAll(const std::vector<Scene>& scenes, const fs::path& out, int jobs) {
+// Runs the states not marked done (finished in an interrupted earlier sweep) on `jobs` threads.
+void runAll(const std::vector<Scene>& scenes, const std::vector<bool>& done, const fs::path& out, int jobs) {
     std::atomic<std::size_t> next{0};
     std::mutex mutex;
-    std::string error;
+    std::exception_ptr error;
     auto worker = [&] {
         for (std::size_t j; (j = next++) < scenes.size();) {
+            if (done[j]) continue;
             try {
                 runState(scenes[j], stateDir(out, j), scenes.size() == 1 ? jobs : 1);
                 std::lock_guard<std::mutex> lock(mutex);
                 std::fprintf(stderr, "  state %zu/%zu done\n", j + 1, scenes.size());
-            } catch (const std::exception& e) {
+            } catch (...) {
                 std::lock_guard<std::mutex> lock(mutex);
-                if (error.empty()) error = e.what();
+                if (!error) error = std::current_exception();
             }
         }
     };
     std::vector<std::thread> pool;
     for (int t = 0; t < std::max(1, std::min<int>(jobs, static_cast<int>(scenes.size()))); ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
-    if (!error.empty()) throw std::runtime_error(error);
+    if (error) std::rethrow_exception(error);
+}
+
+// What the states' results depend on: the scene file's bytes (a rerun resumes only the same input).
+std::string sweepFingerprint(const Scene& scene) {
+    std::ifstream in(scene.path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    char hash[24];
+    std::snprintf(hash, sizeof hash, "%016llx",
+                  static_cast<unsigned long long>(fnv1a64(reinterpret_cast<const std::uint8_t*>(text.data()), text.size())));
+    return "scene " + scene.name + "\nfile " + fs::absolute(scene.path).string() + "\nfnv1a64 " + hash + "\n";
+}
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 std::string gnuplotScript(const std::vector<ReferenceSet>& refs) {
@@ -237,7 +261,6 @@ int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::pa
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(builtin, ec))
         if (e.path().extension() == ".csv") ref_files.push_back(e.path().string());
-    fs::create_directories(out, ec);
     for (const auto& f : ref_files) {
         ReferenceSet r{fs::path(f).stem().string(), readCsv(f)};
         fs::copy_file(f, out / (r.name + ".csv"), fs::copy_options::overwrite_existing, ec);
@@ -248,8 +271,8 @@ int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::pa
     writeFileAtomic((out / "figure4.gp").string(), gnuplotScript(refs));
     std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "figure4.csv").c_str(), (out / "fits.csv").c_str(),
                 (out / "figure4.gp").c_str());
-    const std::string plot = "cd '" + out.string() + "' && gnuplot figure4.gp > gnuplot.log 2>&1";
-    if (std::system(plot.c_str()) == 0) std::printf("wrote %s\n", (out / "figure4.png").c_str());
+    if (runProgram({"gnuplot", "figure4.gp"}, out, out / "gnuplot.log") == 0)
+        std::printf("wrote %s\n", (out / "figure4.png").c_str());
     else std::fprintf(stderr, "sweep: gnuplot failed or is missing (see %s); the CSV and script are written\n",
                       (out / "gnuplot.log").c_str());
 #ifdef CELLSIM_HAVE_RENDER
@@ -276,8 +299,19 @@ int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::pa
     return 0;
 }
 
+// The reference sets, read (and so checked) before any state runs.
+void checkReferences(const std::vector<std::string>& files) {
+    for (const auto& f : files) {
+        requireInputFile(f, "--reference");
+        const CsvTable t = readCsv(f);
+        if (t.column("X_over_X0") < 0)
+            throw InputError("--reference " + f + ": no column X_over_X0 (expected the columns of assets/reference/*.csv)");
+    }
+}
+
 int sweep(const SweepArgs& a) {
     const fs::path out(a.out);
+    checkReferences(a.references);
     if (!a.merge.empty()) {
         std::unique_ptr<Scene> scene;
         if (!a.scene.empty()) scene = std::make_unique<Scene>(loadScene(resolveScene(a.scene)));
@@ -290,17 +324,27 @@ int sweep(const SweepArgs& a) {
         }
         std::sort(dirs.begin(), dirs.end());
         if (dirs.empty()) throw InputError("--merge: no stages.csv found in the given directories");
-        return merge(scene.get(), dirs, out, a, 0);
+        OutputFolder folder(out, "sweep --merge");
+        const int status = merge(scene.get(), dirs, out, a, 0);
+        folder.complete();
+        return status;
     }
     if (a.scene.empty()) throw InputError("--scene FILE is required (except with --merge)");
     const Scene scene = loadScene(resolveScene(a.scene));
     std::vector<Scene> scenes = stateScenes(scene);
+    bool any_state = false;
+    for (const auto& s : scenes)
+        for (const auto& st : s.stages) any_state = any_state || st.sweep_state;
+    if (!any_state)
+        throw InputError(scene.path + ": no drying states to sweep: the scene has no [[state]] tables and no stage "
+                         "with state = true (`cellsim scenes` lists the drying scenes)");
     // States (or branched holds) run in parallel on --jobs threads: one thread inside each step, or they
     // oversubscribe.
     if (a.jobs > 1 && (scenes.size() > 1 || branchesHolds(scene)))
         for (auto& s : scenes) applyOverride(s, "numerics.threads=1");
     for (const auto& s : scenes) Simulation check{Scene(s)};  // every state's input is valid before any runs
     if (!a.emit_jobs.empty()) {
+        requireOutputFilePath(a.emit_jobs, "--emit-jobs");
         std::ostringstream o;
         for (std::size_t j = 0; j < scenes.size(); ++j)
             o << "cellsim sweep-state --scene " << fs::absolute(scene.path).string() << " --state " << j << " --out "
@@ -310,26 +354,38 @@ int sweep(const SweepArgs& a) {
                     scenes.size(), a.scene.c_str(), a.out.c_str(), a.out.c_str());
         return 0;
     }
+    // An interrupted sweep of the same scene file (its PARTIAL marker and input record are still there) is
+    // resumed: the states whose stages.csv was written are kept. Anything else starts over.
+    const std::string fingerprint = sweepFingerprint(scene);
+    std::error_code ec;
+    const bool resumable = fs::exists(out / OutputFolder::kPartialName, ec) &&
+                           readText(out / kSweepInputName) == fingerprint;
+    OutputFolder folder(out, "sweep");
+    std::vector<bool> done(scenes.size(), false);
+    std::size_t kept = 0;
+    if (resumable)
+        for (std::size_t j = 0; j < scenes.size(); ++j)
+            if (fs::exists(fs::path(stateDir(out, j)) / "stages.csv", ec)) done[j] = true, ++kept;
+    if (kept > 0) {
+        std::fprintf(stderr, "sweep %s: resuming an interrupted sweep: %zu of %zu state run(s) finished earlier are kept\n",
+                     scene.name.c_str(), kept, scenes.size());
+    } else {
+        if (fs::exists(out / "states", ec))
+            std::fprintf(stderr, "sweep %s: starting over in %s (%s)\n", scene.name.c_str(), a.out.c_str(),
+                         resumable ? "no state run of the interrupted sweep had finished"
+                                   : "the earlier sweep there finished, or was of another scene file");
+        folder.clear({"states", "figure4.csv", "fits.csv", "figure4.gp", "figure4.png", "states.png", "gnuplot.log"});
+    }
+    writeFileAtomic((out / kSweepInputName).string(), fingerprint);
     const auto t0 = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "sweep %s: %zu run(s) on %d job(s)\n", scene.name.c_str(), scenes.size(), a.jobs);
-    runAll(scenes, out, a.jobs);
+    std::fprintf(stderr, "sweep %s: %zu run(s) on %d job(s)\n", scene.name.c_str(), scenes.size() - kept, a.jobs);
+    runAll(scenes, done, out, a.jobs);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::vector<std::string> dirs;
     for (std::size_t j = 0; j < scenes.size(); ++j) dirs.push_back(stateDir(out, j));
-    return merge(&scene, dirs, out, a, wall);
-}
-
-template <class F>
-int guarded(F&& f) {
-    try {
-        return f();
-    } catch (const InputError& e) {
-        std::cerr << "cellsim sweep: error: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "cellsim sweep: failed: " << e.what() << "\n";
-        return 3;
-    }
+    const int status = merge(&scene, dirs, out, a, wall);
+    folder.complete();
+    return status;
 }
 
 }  // namespace
@@ -343,7 +399,7 @@ std::function<int()> addSweepCommand(CLI::App& app) {
     cmd->add_option("--reference", a->references, "a CSV of your own measurements (columns as assets/reference)");
     cmd->add_option("--emit-jobs", a->emit_jobs, "write one `cellsim sweep-state` line per state here, run nothing");
     cmd->add_option("--merge", a->merge, "build the outputs from finished state runs (directories)")->expected(1, -1);
-    return [a]() -> int { return guarded([&] { return sweep(*a); }); };
+    return [a]() -> int { return runCommand("sweep", [&] { return sweep(*a); }); };
 }
 
 std::function<int()> addSweepStateCommand(CLI::App& app) {
@@ -353,13 +409,18 @@ std::function<int()> addSweepStateCommand(CLI::App& app) {
     cmd->add_option("--state", a->second, "state index (0 ...)")->required();
     cmd->add_option("--out", a->first.out, "this state's directory")->required();
     return [a]() -> int {
-        return guarded([&] {
+        return runCommand("sweep-state", [&] {
             const Scene scene = loadScene(resolveScene(a->first.scene));
             const std::vector<Scene> scenes = stateScenes(scene);
             if (a->second >= scenes.size())
                 throw InputError("--state " + std::to_string(a->second) + ": the scene has " +
                                  std::to_string(scenes.size()) + " state run(s)");
+            Simulation check{Scene(scenes[a->second])};
+            OutputFolder folder(a->first.out, "sweep-state");
+            folder.clear({"stages.csv", "last_good.state"});
+            folder.clearMatching("stage_", {".state"});
             runState(scenes[a->second], a->first.out, 1);
+            folder.complete();
             std::printf("wrote %s/stages.csv\n", a->first.out.c_str());
             return 0;
         });

@@ -18,10 +18,10 @@ FrameExporter::~FrameExporter() {
     thread_.join();
 }
 
-void FrameExporter::enqueue(Snapshot snapshot, std::filesystem::path png) {
+void FrameExporter::enqueue(Snapshot snapshot, std::filesystem::path png, std::function<void()> written) {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [&] { return jobs_.size() < max_pending_ || !error_.empty(); });
-    jobs_.push_back({std::move(snapshot), std::move(png)});
+    jobs_.push_back({std::move(snapshot), std::move(png), std::move(written)});
     changed_.notify_all();
 }
 
@@ -46,7 +46,8 @@ void FrameExporter::run() {
                 busy_ = true;
             }
             changed_.notify_all();
-            writer.enqueue(job.png, options_.width_px, options_.height_px, renderer.renderRGBA(job.snapshot, options_));
+            writer.enqueue(job.png, options_.width_px, options_.height_px, renderer.renderRGBA(job.snapshot, options_),
+                           std::move(job.written));
             bool idle = false;
             {
                 std::lock_guard<std::mutex> lock(mutex_);

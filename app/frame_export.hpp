@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -20,8 +21,9 @@ public:
     FrameExporter(const FrameExporter&) = delete;
     FrameExporter& operator=(const FrameExporter&) = delete;
 
-    // Queue one frame; blocks only while max_pending frames wait (bounded memory).
-    void enqueue(Snapshot snapshot, std::filesystem::path png);
+    // Queue one frame; blocks only while max_pending frames wait (bounded memory). `written` (optional) runs
+    // once the PNG is whole at its path, frames in order (the manifest line goes in there).
+    void enqueue(Snapshot snapshot, std::filesystem::path png, std::function<void()> written = {});
     // Wait until every queued frame is on disk; rethrows the first rendering or writing failure.
     void flush();
 
@@ -30,6 +32,7 @@ private:
     struct Job {
         Snapshot snapshot;
         std::filesystem::path png;
+        std::function<void()> written;
     };
     render::RenderOptions options_;
     std::size_t max_pending_;

@@ -5,12 +5,15 @@
 #include <utility>
 #include <vector>
 
+#include "app/command_status.hpp"
 #include "app/commands.hpp"
 #ifdef CELLSIM_HAVE_GUI
 #include "app/gui/gui_command.hpp"
 #endif
 
-int main(int argc, char** argv) {
+namespace {
+
+int dispatch(int argc, char** argv) {
     CLI::App app{"cellsim: a plant cell (apple parenchyma) shrinking as it dries, particle by particle.\n"
                  "Coupled SPH (cell fluid) and DEM (cell wall) with osmotic water transport."};
     app.require_subcommand(0, 1);
@@ -36,7 +39,7 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
-        return code == 0 ? 0 : 2;  // bad command-line input is exit status 2, like bad scene input
+        return code == 0 ? 0 : a::kExitInput;  // bad command-line input is exit status 2, like bad scene input
     }
     const auto chosen = app.get_subcommands();
     if (!chosen.empty()) {
@@ -57,4 +60,12 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
 #endif
+}
+
+}  // namespace
+
+// No exception escapes: each command's body maps its own (app/command_status.hpp), and this catches the rest
+// (the parser, the main job) the same way.
+int main(int argc, char** argv) {
+    return cellsim::app::runCommand("", [&] { return dispatch(argc, argv); });
 }

@@ -9,8 +9,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/command_status.hpp"
 #include "app/commands.hpp"
 #include "app/frame_export.hpp"
+#include "app/frame_manifest.hpp"
+#include "app/output_folder.hpp"
 #include "app/progress.hpp"
 #include "app/scene_paths.hpp"
 #include "engine/input_error.hpp"
@@ -25,20 +28,20 @@ namespace cellsim::app {
 
 int runMainJob(const std::string& scene_name, const std::string& out_dir) {
     namespace fs = std::filesystem;
-    try {
+    return runCommand("", [&] {
         const auto start = std::chrono::steady_clock::now();
         Runner runner(loadScene(resolveScene(scene_name)));
         Simulation& sim = runner.sim();
-        fs::create_directories(out_dir);
+        OutputFolder folder(out_dir, "(the headless main job)");
+        folder.clearMatching("frame_", {".png"});
+        folder.clear({"manifest.csv", "timeseries.csv", "stages.csv", "summary.json", "figure3.png"});
         const fs::path out(out_dir);
         std::fprintf(stderr, "cellsim: headless main job: scene %s -> %s/\n", sim.scene().name.c_str(), out_dir.c_str());
         render::RenderOptions options;
         options.width_px = options.height_px = 800;
+        FrameManifest manifest((out / "manifest.csv").string());  // outlives the exporter that adds to it
         FrameExporter frames(options);
         TimeseriesWriter timeseries((out / "timeseries.csv").string());
-        std::ostringstream manifest;
-        manifest.precision(17);
-        manifest << "file,t_s,turgor_Pa,X_over_X0\n";
         const double every_s = 20e-6, row_s = sim.scene().table("output").real("timeseries_interval_s");
         double next_frame = 0, next_row = 0;
         int frame = 0;
@@ -55,8 +58,7 @@ int runMainJob(const std::string& scene_name, const std::string& out_dir) {
                 const Snapshot s = runner.snapshot();
                 char name[32];
                 std::snprintf(name, sizeof name, "frame_%06d.png", frame++ % 1000000);
-                manifest << name << ',' << s.time_s << ',' << s.turgor_Pa << ',' << s.moisture_ratio << '\n';
-                frames.enqueue(s, out / name);
+                frames.enqueue(s, out / name, [&manifest, line = FrameManifest::line(name, s)] { manifest.add(line); });
                 next_frame += every_s;
             }
             if (!have_fresh && runner.protocol().fresh().valid) {
@@ -75,7 +77,6 @@ int runMainJob(const std::string& scene_name, const std::string& out_dir) {
         timeseries.write(runner.last());
         timeseries.commit();
         frames.flush();
-        writeFileAtomic((out / "manifest.csv").string(), manifest.str());
         RunInfo info;
         info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         info.stop_reason = runner.healthy() ? "protocol complete" : "unstable: " + runner.failure().message;
@@ -90,6 +91,7 @@ int runMainJob(const std::string& scene_name, const std::string& out_dir) {
                 render::renderSideBySide(renderer, fresh, runner.snapshot(), fig, "(a) fresh", "(b) dried");
             render::writePngAtomic(out / "figure3.png", both.width_px, both.height_px, both.rgba);
         }
+        folder.complete();
         std::printf("wrote %d frames %s/frame_*.png and %s/manifest.csv\n", frame, out_dir.c_str(), out_dir.c_str());
         for (const char* f : {"timeseries.csv", "stages.csv", "summary.json", "figure3.png"})
             if (fs::exists(out / f)) std::printf("wrote %s\n", (out / f).c_str());
@@ -97,13 +99,10 @@ int runMainJob(const std::string& scene_name, const std::string& out_dir) {
                     runner.snapshot().moisture_ratio, runner.snapshot().area_ratio);
         if (!runner.healthy()) {
             std::fprintf(stderr, "cellsim: stopped, %s\n", runner.failure().message.c_str());
-            return 3;
+            return kExitUnstable;
         }
-        return 0;
-    } catch (const InputError& e) {
-        std::cerr << "cellsim: error: " << e.what() << "\n";
-        return 2;
-    }
+        return kExitOk;
+    });
 }
 
 }  // namespace cellsim::app

@@ -60,5 +60,8 @@ struct EffectInfo {
 const std::vector<EffectInfo>& effectRegistry();
 const EffectInfo* findEffect(const std::string& name);
 std::string effectNames();  // "a, b, c" for error messages
+// Why a list of effects cannot run (an effect listed without one it depends on), naming the missing one; "" if
+// it can.
+std::string missingEffectDependency(const std::vector<std::string>& listed);
 
 }  // namespace cellsim

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "engine/effects/effects.hpp"
 
 namespace cellsim {
@@ -35,6 +37,17 @@ const EffectInfo* findEffect(const std::string& name) {
     for (const auto& e : effectRegistry())
         if (e.name == name) return &e;
     return nullptr;
+}
+
+std::string missingEffectDependency(const std::vector<std::string>& listed) {
+    auto has = [&](const char* name) { return std::find(listed.begin(), listed.end(), name) != listed.end(); };
+    if (!listed.empty() && !has("leapfrog"))
+        return "no 'leapfrog' listed: it is the integrator that moves particles and beads (MODEL §5.1); every "
+               "scene with effects lists it";
+    if (has("pressure") && !has("continuity_density") && !has("shepard_density"))
+        return "'pressure' needs a density effect (without one the density stays rho0 and the pressure 0, MODEL "
+               "§2.6): list 'continuity_density' or 'shepard_density'";
+    return {};
 }
 
 std::string effectNames() {

@@ -11,4 +11,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// An output file that cannot be written (a folder that is missing or read-only, a full disk): the message names
+// the path. The command line turns it into exit status 2.
+class OutputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 }  // namespace cellsim

@@ -74,6 +74,13 @@ Snapshot Runner::snapshot() const {
     return s;
 }
 
+std::string Runner::setParameter(const std::string& table, const std::string& key, double value) {
+    std::string note = sim_.setParameter(table, key, value);
+    last_ = sim_.measure();
+    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_));
+    return note;
+}
+
 void Runner::save(const std::string& path) { saveState(path, sim_, protocol_, record_); }
 
 bool Runner::advance(const RunTarget& target) {

@@ -42,6 +42,9 @@ public:
     void load(const std::string& path);
     void loadBytes(std::vector<std::uint8_t> bytes, const std::string& source);  // a state file's bytes
     void save(const std::string& path);
+    // A live parameter change (Simulation::setParameter: clamped, the note returned) between two intervals; the
+    // newest measurement and the last good state then include it.
+    std::string setParameter(const std::string& table, const std::string& key, double value);
     // The whole run as bytes (simulation, protocol, health record), and a run continued from such bytes: a
     // copy that goes on exactly as the original would (same scene).
     std::vector<std::uint8_t> capture();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -96,9 +97,11 @@ public:
         return n->as_string()->get();
     }
 
-    void fillTable(ParamSet& set, const toml::table& t, const std::string& table_name) const {
+    void fillTable(ParamSet& set, const toml::table& t, const std::string& table_name,
+                   std::map<std::string, int>& lines) const {
         for (auto&& [k, v] : t) {
             const std::string key(k.str());
+            if (k.source().begin.line > 0) lines[table_name + "." + key] = static_cast<int>(k.source().begin.line);
             const int i = set.indexOf(key);
             if (i < 0)
                 fail(k.source(), "unknown key '" + key + "' in [" + table_name + "]; valid keys: " + validKeys(set.specs()));
@@ -216,7 +219,7 @@ public:
             }
             if (!v.is_table()) fail(k.source(), "unknown top-level key '" + key + "'");
             if (isCoreTable(key) || scene.hasEffect(key)) {
-                fillTable(scene.tables.at(key), *v.as_table(), key);
+                fillTable(scene.tables.at(key), *v.as_table(), key, scene.key_lines);
             } else if (findEffect(key)) {
                 fail(k.source(), "table [" + key + "] configures effect '" + key +
                                      "', which is not in effects = [...]; listed: " + listEffects(scene));
@@ -234,6 +237,8 @@ public:
             std::size_t i = 0;
             for (const toml::node& n : *st->as_array()) scene.states.push_back(sweepState(*n.as_table(), scene, i++));
         }
+        if (const std::string missing = missingEffectDependency(scene.effects); !missing.empty())
+            fail(eff->source(), "key 'effects': " + missing);
         applyNamedPreset(root, scene);
         return scene;
     }
@@ -257,6 +262,14 @@ private:
 };
 
 }  // namespace
+
+std::string Scene::where(const std::string& table_name, const std::string& key) const {
+    std::string w = path.empty() ? name : path;
+    const auto it = key_lines.find(table_name + "." + key);
+    if (it != key_lines.end() && it->second == kFromOverride) return "--param " + table_name + "." + key;
+    if (it != key_lines.end()) w += ":" + std::to_string(it->second);
+    return w + ": [" + table_name + "] key '" + key + "'";
+}
 
 const ParamSet& Scene::table(const std::string& name) const {
     const auto it = tables.find(name);
@@ -287,6 +300,9 @@ Scene parseScene(const std::string& text, const std::string& source_name) {
 }
 
 Scene loadScene(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path + ": is a folder, expected a scene file (.toml) or a scene name (`cellsim scenes`)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open scene file");
     std::stringstream ss;
@@ -359,6 +375,7 @@ void applyOverride(Scene& scene, const std::string& assignment) {
         throw InputError(where + ": unknown key '" + key + "' in [" + table + "]; valid keys: " +
                          validKeys(it->second.specs()));
     it->second.setNumber(i, parseValueText(it->second.specs()[static_cast<std::size_t>(i)], text, where));
+    scene.key_lines[table + "." + key] = Scene::kFromOverride;
 }
 
 }  // namespace cellsim

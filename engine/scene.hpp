@@ -41,8 +41,12 @@ struct Scene {
     std::map<std::string, ParamSet> tables;  // core tables and one per listed effect
     std::vector<Stage> stages;
     std::vector<SweepState> states;   // [[state]] tables: per-case sweeps; empty for one continuous protocol
+    std::map<std::string, int> key_lines;  // "table.key" -> its line in the file (for messages); absent if not set there
+    static constexpr int kFromOverride = -1;  // ... or set by --param
 
     const ParamSet& table(const std::string& name) const;
+    // "file:line: [table] key 'key'" (the line when the file sets the key) for messages about a value.
+    std::string where(const std::string& table, const std::string& key) const;
     ParamSet& table(const std::string& name);
     bool hasEffect(const std::string& name) const;
 };

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
+
+#include "engine/input_error.hpp"
 
 namespace cellsim {
 
@@ -131,6 +134,19 @@ World buildWorld(const Scene& scene) {
             double inner = radius;
             for (std::size_t k = 0; k < nw; ++k) inner = std::min(inner, std::hypot(wall.x[k], wall.y[k]));
             limit = std::min(radius * std::sqrt(phi) - clearance * spacing, inner - 0.5 * spacing - 3e-6);
+        }
+        // The lattice's count is about pi (limit / spacing)^2: refuse a spacing that would seed more particles
+        // than geometry.fluid_particles allows (and a ratio that overflows the index).
+        const double max_particles = 1e6;  // the range of geometry.fluid_particles (core_tables.cpp)
+        const double seeded = std::numbers::pi * (limit / spacing) * (limit / spacing);
+        if (given > 0 && !(seeded <= max_particles)) {
+            std::ostringstream o;
+            o.precision(3);
+            o << scene.where("geometry", "fluid_spacing_m") << ": " << given << " m would seed ";
+            if (std::isfinite(seeded)) o << "about " << seeded << " fluid particles, ";
+            o << "more than " << max_particles << " fluid particles" << "; expected a spacing of at least "
+              << std::sqrt(std::numbers::pi / max_particles) * limit / std::sqrt(phi) << " m (or 0: from fluid_particles)";
+            throw InputError(o.str());
         }
         const int n = static_cast<int>(std::ceil(limit / spacing)) + 1;
         for (int j = -n; j < n; ++j)

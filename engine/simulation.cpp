@@ -29,6 +29,15 @@ int threadsFor(int requested, std::size_t n_fluid) {
     return (n_fluid >= kAutoThreadsMinFluid && cores >= 2) ? 2 : 1;
 }
 
+// The smallest value a scene may give numerics.KEY (its spec's range).
+double numericsSpecMin(const std::string& key) {
+    for (const auto& [name, specs] : coreTables())
+        if (name == "numerics")
+            for (const auto& s : *specs)
+                if (s.key == key) return s.min;
+    return 0;
+}
+
 std::string formatLimits(const StepBudget& b) {
     std::ostringstream o;
     o.precision(3);
@@ -67,10 +76,25 @@ Simulation::Simulation(Scene scene, SimulationOptions options)
     world_.pool = pool_.get();
     if (follow_limit_) world_.dt_s = world_.dt_prev_s = followedStep();
     const StepBudget b = stepBudget();
+    const double dt_floor_s = numericsSpecMin("dt_s");
+    if (!(b.limit_s >= dt_floor_s)) {
+        // A stability limit below the smallest time step a scene may set: the run could never advance.
+        const ParamSet& g = scene_.table("geometry");
+        std::ostringstream o;
+        o.precision(3);
+        o << scene_.where("geometry", world_.fluid.size() == 0 ? "fluid_particles" : "fluid_spacing_m")
+          << ": the stability limit " << b.limit_s << " s (" << b.binding << ", smoothing length "
+          << world_.smoothing_length_m << " m from " << world_.fluid.size() << " fluid particles, spacing "
+          << world_.fluid_spacing_m << " m) is below the smallest time step " << dt_floor_s
+          << " s, so the run cannot advance; expected a lattice of at least one particle"
+          << (g.real("fluid_spacing_m") > 0 ? " and a larger fluid_spacing_m" : "")
+          << ", or no fluid effects with fluid_particles = 0";
+        throw InputError(o.str());
+    }
     if (world_.dt_s > b.limit_s && !options_.allow_unstable_dt) {
         std::ostringstream o;
         o.precision(3);
-        o << scene_.path << ": [numerics] key 'dt_s': " << world_.dt_s << " s exceeds the stability limit "
+        o << scene_.where("numerics", "dt_s") << ": " << world_.dt_s << " s exceeds the stability limit "
           << b.limit_s << " s set by " << b.binding << " (" << formatLimits(b) << "); expected dt_s <= " << b.limit_s
           << " s";
         throw InputError(o.str());

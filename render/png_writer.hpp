@@ -7,6 +7,7 @@
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -35,7 +36,9 @@ public:
     PngWriterQueue(const PngWriterQueue&) = delete;
     PngWriterQueue& operator=(const PngWriterQueue&) = delete;
 
-    void enqueue(std::filesystem::path path, int width_px, int height_px, std::vector<std::uint8_t> rgba);
+    // `written` (optional) runs on the writer thread once the file is whole at its path, in queue order.
+    void enqueue(std::filesystem::path path, int width_px, int height_px, std::vector<std::uint8_t> rgba,
+                 std::function<void()> written = {});
     // Blocks until every queued image is written; then rethrows the first failure since the
     // last flush, if any (later images were still attempted).
     void flush();
@@ -46,6 +49,7 @@ private:
         std::filesystem::path path;
         int width_px, height_px;
         std::vector<std::uint8_t> rgba;
+        std::function<void()> written;
     };
     void run();
 

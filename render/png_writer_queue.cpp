@@ -17,10 +17,10 @@ PngWriterQueue::~PngWriterQueue() {
 }
 
 void PngWriterQueue::enqueue(std::filesystem::path path, int width_px, int height_px,
-                             std::vector<std::uint8_t> rgba) {
+                             std::vector<std::uint8_t> rgba, std::function<void()> written) {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return jobs_.size() < max_pending_; });
-    jobs_.push_back({std::move(path), width_px, height_px, std::move(rgba)});
+    jobs_.push_back({std::move(path), width_px, height_px, std::move(rgba), std::move(written)});
     lock.unlock();
     changed_.notify_all();
 }
@@ -53,6 +53,7 @@ void PngWriterQueue::run() {
         std::exception_ptr error;
         try {
             writePngAtomic(job.path, job.width_px, job.height_px, job.rgba);
+            if (job.written) job.written();
         } catch (...) {
             error = std::current_exception();
         }

@@ -17,7 +17,7 @@ using namespace cellsim;
 namespace {
 
 const char* kValid = R"(name = "t"
-effects = ["pressure", "leapfrog"]
+effects = ["continuity_density", "pressure", "leapfrog"]
 [geometry]
 fluid_particles = 20
 [pressure]
@@ -93,13 +93,13 @@ TEST_CASE("a table for an effect that is not listed, a wrong choice word, a TOML
 
 TEST_CASE("a time step above the stability limit is refused with both limits in the message") {
     const std::string e = errorOf(R"(name = "t"
-effects = ["pressure", "wall_spring", "leapfrog"]
+effects = ["continuity_density", "pressure", "wall_spring", "leapfrog"]
 [geometry]
 fluid_particles = 20
 [numerics]
 dt_s = 8e-9
 )");
-    CHECK(e.find("key 'dt_s'") != std::string::npos);
+    CHECK(e.find("bad.toml:6: [numerics] key 'dt_s'") != std::string::npos);  // the line that sets it
     CHECK(e.find("exceeds the stability limit") != std::string::npos);
     CHECK(e.find("wall spring chain") != std::string::npos);
     CHECK(e.find("fluid acoustic CFL") != std::string::npos);

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/command_status.hpp"
 #include "app/gui/gui_app.hpp"
 #include "app/scene_paths.hpp"
 #include "engine/presets.hpp"
@@ -60,7 +61,7 @@ std::function<int()> addGuiCommand(CLI::App& app) {
                       << ": unknown accuracy preset; valid: " << presetNames() << "\n";
             return 2;
         }
-        return gui::runGui(*options);
+        return runCommand("gui", [&] { return gui::runGui(*options); });
     };
 }
 

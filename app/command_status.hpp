@@ -1,0 +1,24 @@
+#pragma once
+// The one place where what a command throws becomes its exit status and its one message on stderr:
+// 0 done, 2 bad input (InputError, or a path the file system refuses), 3 the run went unstable or failed.
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace cellsim::app {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInput = 2;     // bad input: nothing was started, or the outputs name what is missing
+constexpr int kExitUnstable = 3;  // the run stopped with a diagnosis (health check, numerical fault)
+
+// A run that went unstable (or a sweep state that did); its message carries the diagnosis.
+class RunUnstable : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Runs a command's body; every exception it throws is turned into one line "cellsim COMMAND: ..." on stderr and
+// its status. Nothing escapes.
+int runCommand(const std::string& command, const std::function<int()>& body);
+
+}  // namespace cellsim::app
