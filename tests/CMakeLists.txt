@@ -24,6 +24,7 @@ add_dependencies(hard_tests cellsim)
 doctest_discover_tests(hard_tests PROPERTIES LABELS hard)
 
 add_subdirectory(output)
+add_subdirectory(reliability)
 add_subdirectory(accuracy)
 add_subdirectory(bench)
 if(CELLSIM_WITH_GL)

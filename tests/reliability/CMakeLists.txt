@@ -1,0 +1,14 @@
+# What a user's input can do to the process: the real binary run with mutated scenes and bad command lines.
+add_executable(scene_mutation_fuzz scene_mutation_fuzz.cpp)
+target_compile_definitions(scene_mutation_fuzz PRIVATE
+  CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
+add_dependencies(scene_mutation_fuzz cellsim)
+add_test(NAME "scene mutation fuzz: no signal, no hang, exit 2 writes nothing, exit 0 writes no NaN"
+         COMMAND scene_mutation_fuzz 12)
+
+add_executable(cli_reliability_tests ${PROJECT_SOURCE_DIR}/tests/test_main.cpp test_cli_reliability.cpp)
+target_link_libraries(cli_reliability_tests PRIVATE cellsim_engine doctest::doctest)
+target_compile_definitions(cli_reliability_tests PRIVATE
+  CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
+add_dependencies(cli_reliability_tests cellsim)
+doctest_discover_tests(cli_reliability_tests)
