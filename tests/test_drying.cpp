@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 
 #include "engine/branched_sweep.hpp"
+#include "reliability/spawn.hpp"
 #include "engine/runner.hpp"
 #include "engine/scene.hpp"
 #include "engine/sweep.hpp"
@@ -326,5 +327,22 @@ TEST_CASE("cellsim sweep on a reduced 3-state scene writes figure4.csv, fits.csv
     // The scene branches its middle state's hold; every stage's end state is written all the same.
     for (const char* f : {"stage_01.state", "stage_02.state", "stage_03.state", "stages.csv"})
         CHECK_MESSAGE(fs::exists(out / "states" / "00" / f), f);
+    CHECK(fs::exists(out / "sweep_input.txt"));
+    CHECK_FALSE(fs::exists(out / "PARTIAL"));
+    // gnuplot is started with an argument vector: an --out with a quote and $(...) in its name is only a name.
+    // (Through the shell string "cd '<out>' && gnuplot ..." the quotes cut the name and touch ran, in the
+    // working folder.)
+    const fs::path odd = out.parent_path() / (out.filename().string() + " q'$(touch pwned_by_out)'q");
+    const fs::path pwned = fs::current_path() / "pwned_by_out";
+    fs::remove_all(odd);
+    fs::remove(pwned);
+    const cellsim::test::Outcome merged = cellsim::test::runCellsim({"sweep", "--merge", out.string(), "--out", odd.string()}, 300);
+    REQUIRE_MESSAGE(merged.status == 0, merged.output);
+    CHECK(fs::exists(odd / "figure4.csv"));
+    if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+        CHECK((fs::exists(odd / "figure4.png") && fs::file_size(odd / "figure4.png") > 1000));
+    CHECK_FALSE(fs::exists(pwned));
+    fs::remove_all(odd);
+    fs::remove(pwned);
     fs::remove_all(out);
 }

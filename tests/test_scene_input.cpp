@@ -150,3 +150,26 @@ TEST_CASE("cellsim run: bad input exits 2 and writes nothing") {
     CHECK(fs::exists(out / "summary.json"));
     fs::remove_all(dir);
 }
+
+TEST_CASE("an effect whose dependency is missing is refused, naming the missing effect") {
+    const std::string no_leapfrog = errorOf(R"(name = "t"
+effects = ["continuity_density", "pressure"]
+[geometry]
+fluid_particles = 20
+)");
+    CHECK(no_leapfrog.find("bad.toml:2") != std::string::npos);
+    CHECK(no_leapfrog.find("no 'leapfrog' listed") != std::string::npos);
+    const std::string no_density = errorOf(R"(name = "t"
+effects = ["pressure", "leapfrog"]
+[geometry]
+fluid_particles = 20
+)");
+    CHECK(no_density.find("'pressure' needs a density effect") != std::string::npos);
+    CHECK(no_density.find("continuity_density") != std::string::npos);
+    // The wall alone, with no fluid particles, is a meaningful scene (wall_only).
+    CHECK(errorOf(R"(name = "t"
+effects = ["wall_spring", "leapfrog"]
+[geometry]
+fluid_particles = 0
+)").empty());
+}
