@@ -1,9 +1,14 @@
 # The thin command-line front end. With CELLSIM_WITH_GL=OFF it still offers the headless physics commands.
-set(CELLSIM_APP_SOURCES main.cpp command_status.cpp option_checks.cpp output_folder.cpp child_process.cpp state_overrides.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp scene_paths.cpp progress.cpp)
+set(CELLSIM_APP_SOURCES main.cpp command_line.cpp command_status.cpp option_checks.cpp output_folder.cpp child_process.cpp state_overrides.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp scene_paths.cpp progress.cpp)
 if(CELLSIM_WITH_GL)
   list(APPEND CELLSIM_APP_SOURCES cmd_render.cpp frame_export.cpp frame_manifest.cpp main_job.cpp)
 endif()
 add_executable(cellsim ${CELLSIM_APP_SOURCES})
+# The same command line without main(), for the command-line fuzzer (tests/fuzz/fuzz_cli.cpp).
+set(CELLSIM_CLI_SOURCES ${CELLSIM_APP_SOURCES})
+list(REMOVE_ITEM CELLSIM_CLI_SOURCES main.cpp)
+list(TRANSFORM CELLSIM_CLI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set(CELLSIM_CLI_SOURCES ${CELLSIM_CLI_SOURCES} PARENT_SCOPE)
 target_link_libraries(cellsim PRIVATE cellsim_engine CLI11::CLI11)
 target_compile_definitions(cellsim PRIVATE CELLSIM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 if(CELLSIM_WITH_GL)

@@ -37,7 +37,7 @@ constexpr double kMaxFrames = 1e6;
 struct RenderArgs {
     std::string scene, out, size = "1024x1024", field = "pressure", preset;
     double until_s = -1, every_s = 1e-6, vtk_every_s = 0;
-    bool steady = false;
+    bool steady = false, check_only = false;
     std::vector<std::string> params;
 };
 
@@ -62,6 +62,7 @@ int renderScene(const RenderArgs& a) {
         throw InputError(o.str());
     }
 
+    if (a.check_only) return checkedOnly("render");
     OutputFolder folder(a.out, "render");
     const std::size_t old = folder.clearMatching("frame_", {".png"}) + folder.clear({"manifest.csv"}) +
                             folder.clearMatching("cellsim", {".pvd", ".vtp"});
@@ -184,6 +185,7 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--param", a->params, "override a parameter: table.key=value (repeatable)");
     cmd->add_option("--vtk-every", a->vtk_every_s, "also write VTK files (ParaView) this often [s]")->check(positiveSeconds(kMaxSimulatedTime_s));
     cmd->add_option("--out", a->out, "output directory (frame_000000.png ..., manifest.csv)")->required();
+    cmd->add_flag("--check", a->check_only, kCheckHelp);
     return [a]() -> int {
         return runCommand("render", [&] {
             if (a->until_s < 0 && !a->steady) throw InputError("give --until SECONDS or --steady");

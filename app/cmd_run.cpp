@@ -33,6 +33,7 @@ struct RunArgs {
     double until_s = -1, vtk_every_s = 0;
     bool steady = false;
     bool allow_unstable_dt = false;
+    bool check_only = false;
     std::vector<std::string> params;
 };
 
@@ -63,6 +64,7 @@ int runScene(const RunArgs& a) {
                          std::to_string(sim.world().time_s) + " s");
     requireAtLeastOneStep(a.vtk_every_s, sim.world().dt_s, "--vtk-every");
 
+    if (a.check_only) return checkedOnly("run");
     OutputFolder folder(a.out, "run");
     folder.clear({"timeseries.csv", "stages.csv", "summary.json", "last_good.state"});
     folder.clearMatching("cellsim", {".pvd", ".vtp"});
@@ -168,6 +170,7 @@ std::function<int()> addRunCommand(CLI::App& app) {
     cmd->add_option("--save-state", args->save_state, "write the final state here (binary, versioned, checksummed)");
     cmd->add_option("--load-state", args->load_state,
                     "continue from a state saved by --save-state; --until stays the time since the scene began");
+    cmd->add_flag("--check", args->check_only, kCheckHelp);
     cmd->add_flag("--allow-unstable-dt", args->allow_unstable_dt,
                   "run even when dt exceeds the stability limit (to test the health monitors)");
     return [cmd, args]() -> int {

@@ -52,6 +52,7 @@ struct SweepArgs {
     std::string scene, out, emit_jobs;
     std::vector<std::string> merge, references;
     int jobs = 2;
+    bool check_only = false;
 };
 
 std::string stateDir(const fs::path& out, std::size_t j) {
@@ -324,6 +325,7 @@ int sweep(const SweepArgs& a) {
         }
         std::sort(dirs.begin(), dirs.end());
         if (dirs.empty()) throw InputError("--merge: no stages.csv found in the given directories");
+        if (a.check_only) return checkedOnly("sweep");
         OutputFolder folder(out, "sweep --merge");
         const int status = merge(scene.get(), dirs, out, a, 0);
         folder.complete();
@@ -343,8 +345,9 @@ int sweep(const SweepArgs& a) {
     if (a.jobs > 1 && (scenes.size() > 1 || branchesHolds(scene)))
         for (auto& s : scenes) applyOverride(s, "numerics.threads=1");
     for (const auto& s : scenes) Simulation check{Scene(s)};  // every state's input is valid before any runs
+    if (!a.emit_jobs.empty()) requireOutputFilePath(a.emit_jobs, "--emit-jobs");
+    if (a.check_only) return checkedOnly("sweep");
     if (!a.emit_jobs.empty()) {
-        requireOutputFilePath(a.emit_jobs, "--emit-jobs");
         std::ostringstream o;
         for (std::size_t j = 0; j < scenes.size(); ++j)
             o << "cellsim sweep-state --scene " << fs::absolute(scene.path).string() << " --state " << j << " --out "
@@ -399,6 +402,7 @@ std::function<int()> addSweepCommand(CLI::App& app) {
     cmd->add_option("--reference", a->references, "a CSV of your own measurements (columns as assets/reference)");
     cmd->add_option("--emit-jobs", a->emit_jobs, "write one `cellsim sweep-state` line per state here, run nothing");
     cmd->add_option("--merge", a->merge, "build the outputs from finished state runs (directories)")->expected(1, -1);
+    cmd->add_flag("--check", a->check_only, kCheckHelp);
     return [a]() -> int { return runCommand("sweep", [&] { return sweep(*a); }); };
 }
 

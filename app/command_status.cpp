@@ -8,6 +8,11 @@
 
 namespace cellsim::app {
 
+int checkedOnly(const std::string& command) {
+    std::cout << "cellsim " << command << ": every input is valid; nothing run or written (--check)\n";
+    return kExitOk;
+}
+
 int runCommand(const std::string& command, const std::function<int()>& body) {
     const std::string who = "cellsim" + (command.empty() ? std::string() : " " + command);
     try {

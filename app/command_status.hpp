@@ -17,6 +17,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// --check: every input and path checked as for a run, then nothing run and nothing written.
+constexpr const char* kCheckHelp = "check every input and path, then exit (0: the command would start) without running or writing";
+int checkedOnly(const std::string& command);  // says so on stdout, returns kExitOk
+
 // Runs a command's body; every exception it throws is turned into one line "cellsim COMMAND: ..." on stderr and
 // its status. Nothing escapes.
 int runCommand(const std::string& command, const std::function<int()>& body);

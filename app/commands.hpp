@@ -5,6 +5,9 @@
 
 namespace cellsim::app {
 
+// The whole command line (argv[0] the program name): the exit status; no exception escapes.
+int runCommandLine(int argc, char** argv);
+
 // Each registers its subcommand on `app` and returns the action to run when it was chosen.
 std::function<int()> addRunCommand(CLI::App& app);
 std::function<int()> addScenesCommand(CLI::App& app);

@@ -12,3 +12,8 @@ target_compile_definitions(cli_reliability_tests PRIVATE
   CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
 add_dependencies(cli_reliability_tests cellsim)
 doctest_discover_tests(cli_reliability_tests)
+
+# kill -9 at a random moment of run, render and sweep (about two sweeps' time: label long).
+add_test(NAME "kill -9 at a random moment: outputs whole or marked PARTIAL, a rerun finishes"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill9_check.sh $<TARGET_FILE:cellsim> ${PROJECT_SOURCE_DIR}/tests/data/sweep_reduced.toml)
+set_tests_properties("kill -9 at a random moment: outputs whole or marked PARTIAL, a rerun finishes" PROPERTIES LABELS long)
