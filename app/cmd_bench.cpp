@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/command_status.hpp"
 #include "app/commands.hpp"
 #include "app/machine_info.hpp"
 #include "app/scene_paths.hpp"
@@ -217,12 +218,7 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     });
     return [tp, args, accuracy]() -> int {
         if (!tp->parsed()) return accuracy();
-        try {
-            return throughput(*args);
-        } catch (const InputError& e) {
-            std::cerr << "cellsim bench: error: " << e.what() << "\n";
-            return 2;
-        }
+        return runCommand("bench throughput", [&] { return throughput(*args); });
     };
 }
 

@@ -36,6 +36,7 @@ add_test(NAME validation_page
           --check ${PROJECT_SOURCE_DIR}/docs/validation.md)
 
 add_subdirectory(output)
+add_subdirectory(reliability)
 add_subdirectory(accuracy)
 add_subdirectory(bench)
 if(CELLSIM_WITH_GL)

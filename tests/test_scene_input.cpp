@@ -19,7 +19,7 @@ using cellsim::test::rel;
 namespace {
 
 const char* kValid = R"(name = "t"
-effects = ["pressure", "leapfrog"]
+effects = ["continuity_density", "pressure", "leapfrog"]
 [geometry]
 fluid_particles = 20
 [pressure]
@@ -95,13 +95,13 @@ TEST_CASE("a table for an effect that is not listed, a wrong choice word, a TOML
 
 TEST_CASE("a time step above the stability limit is refused with both limits in the message") {
     const std::string e = errorOf(R"(name = "t"
-effects = ["pressure", "wall_spring", "leapfrog"]
+effects = ["continuity_density", "pressure", "wall_spring", "leapfrog"]
 [geometry]
 fluid_particles = 20
 [numerics]
 dt_s = 8e-9
 )");
-    CHECK(e.find("key 'dt_s'") != std::string::npos);
+    CHECK(e.find("bad.toml:6: [numerics] key 'dt_s'") != std::string::npos);  // the line that sets it
     CHECK(e.find("exceeds the stability limit") != std::string::npos);
     CHECK(e.find("wall spring chain") != std::string::npos);
     CHECK(e.find("fluid acoustic CFL") != std::string::npos);
@@ -151,4 +151,27 @@ TEST_CASE("cellsim run: bad input exits 2 and writes nothing") {
     CHECK(runCli("run --scene fresh_cell --until 1e-8 --out " + out.string()) == 0);
     CHECK(fs::exists(out / "summary.json"));
     fs::remove_all(dir);
+}
+
+TEST_CASE("an effect whose dependency is missing is refused, naming the missing effect") {
+    const std::string no_leapfrog = errorOf(R"(name = "t"
+effects = ["continuity_density", "pressure"]
+[geometry]
+fluid_particles = 20
+)");
+    CHECK(no_leapfrog.find("bad.toml:2") != std::string::npos);
+    CHECK(no_leapfrog.find("no 'leapfrog' listed") != std::string::npos);
+    const std::string no_density = errorOf(R"(name = "t"
+effects = ["pressure", "leapfrog"]
+[geometry]
+fluid_particles = 20
+)");
+    CHECK(no_density.find("'pressure' needs a density effect") != std::string::npos);
+    CHECK(no_density.find("continuity_density") != std::string::npos);
+    // The wall alone, with no fluid particles, is a meaningful scene (wall_only).
+    CHECK(errorOf(R"(name = "t"
+effects = ["wall_spring", "leapfrog"]
+[geometry]
+fluid_particles = 0
+)").empty());
 }

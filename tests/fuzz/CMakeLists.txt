@@ -7,6 +7,13 @@ foreach(target fuzz_scene fuzz_state)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The command line: the app's sources without main() (app/CMakeLists.txt), with the same definitions.
+add_executable(fuzz_cli fuzz_cli.cpp ${CELLSIM_CLI_SOURCES})
+target_link_libraries(fuzz_cli PRIVATE cellsim_engine CLI11::CLI11)
+target_include_directories(fuzz_cli PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/app)  # build_commit.hpp
+add_dependencies(fuzz_cli cellsim_build_commit)
+target_compile_definitions(fuzz_cli PRIVATE CELLSIM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer)
 add_executable(make_state_seed make_state_seed.cpp)
 target_link_libraries(make_state_seed PRIVATE cellsim_engine)
 target_include_directories(make_state_seed PRIVATE ${PROJECT_SOURCE_DIR})
