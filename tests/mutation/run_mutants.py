@@ -78,8 +78,9 @@ def write_touched(path, text):
 def configure(src_dir, build_dir):
     if (build_dir / "CMakeCache.txt").exists():
         return
-    cmd = ["cmake", "-S", str(src_dir), "-B", str(build_dir), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-           "-DCELLSIM_WITH_GL=OFF"]
+    cmd = ["cmake", "-S", str(src_dir), "-B", str(build_dir), "-DCMAKE_BUILD_TYPE=Release", "-DCELLSIM_WITH_GL=OFF"]
+    if shutil.which("ninja"):
+        cmd += ["-G", "Ninja"]
     if shutil.which("ccache"):
         cmd.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
