@@ -53,6 +53,12 @@ Measurements measure(const World& world) {
     m.osmotic_Pa = world.osmotic_potential_Pa;
     m.external_Pa = world.external_potential_Pa;
     m.potential_gap_Pa = world.water_potential_gap_Pa;
+    if (world.plates.engaged) {
+        m.plate_gap_m = world.plates.gap_m;
+        m.plate_strain = world.plates.strain();
+        m.plate_force_N = world.plates.force_N();
+        m.contact_length_m = world.plates.contactLength_m();
+    }
     if (mass > 0)
         m.water_balance_rel = std::abs((mass - world.initial_fluid_mass_kg) - world.integrated_flux_kg) / mass;
 

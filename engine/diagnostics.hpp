@@ -31,6 +31,8 @@ struct Measurements {
     double kinetic_J = 0, wall_elastic_J = 0;
     // Water balance |M - M(0) - integral flux dt| / M (MODEL §6)
     double water_balance_rel = 0;
+    // Rigid plates (zero without them)
+    double plate_gap_m = 0, plate_strain = 0, plate_force_N = 0, contact_length_m = 0;
     // Health
     int fluid_outside = 0;           // fluid particles outside the wall polygon
     bool wall_self_intersects = false;

@@ -27,6 +27,8 @@ const std::vector<EffectInfo>& effectRegistry() {
         effects::shepardDensityInfo(),    effects::wallMassScalingInfo(),
         // Drying mechanisms (docs/drying.md): Transport phase, after the exchange.
         effects::drySolidsInfo(),         effects::turgorLawInfo(),      effects::wallStiffeningInfo(),
+        // Mechanical loading (docs/compression.md): a force effect.
+        effects::rigidPlatesInfo(),
     };
     return table;
 }

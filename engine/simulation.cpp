@@ -290,6 +290,17 @@ Snapshot Simulation::snapshot() const {
     s.fluid_density_kg_m3 = f.rho;
     s.fluid_mass_kg = f.mass;
     s.smoothing_length_m = world_.smoothing_length_m;
+    if (const PlateReadings& pl = world_.plates; pl.engaged) {
+        s.plates_engaged = true;
+        s.plate_axis_x = pl.axis_x;
+        s.plate_axis_y = pl.axis_y;
+        s.plate_centre_x_m = pl.centre_x_m;
+        s.plate_centre_y_m = pl.centre_y_m;
+        s.plate_separation_m = pl.separation_m;
+        s.plate_gap_m = pl.gap_m;
+        s.plate_strain = pl.strain();
+        s.plate_force_N = pl.force_N();
+    }
     if (f.size() > 0) {
         double volume_m3 = 0;
         for (std::size_t a = 0; a < f.size(); ++a) volume_m3 += f.mass[a] / f.rho[a];

@@ -26,6 +26,13 @@ struct Snapshot {
     double smoothing_length_m = 0.0;           // h [m]
     double particle_spacing_m = 0.0;           // sqrt(mean m/(rho H)): the spacing the particle volumes fill [m]
 
+    // Rigid plates (the rigid_plates effect), drawn as two bars normal to the axis; absent when not engaged.
+    bool plates_engaged = false;
+    double plate_axis_x = 0, plate_axis_y = 1;       // unit compression axis
+    double plate_centre_x_m = 0, plate_centre_y_m = 0;
+    double plate_separation_m = 0;                   // plate surface to surface [m]
+    double plate_gap_m = 0, plate_strain = 0, plate_force_N = 0;  // mid-line gap [m], strain [1], mean load [N]
+
     // Particles a health check flagged (indices into the fluid arrays / wall arrays); drawn highlighted.
     std::vector<std::uint32_t> flagged_fluid, flagged_wall;
 

@@ -118,6 +118,23 @@ struct FluidPairTerms {
     bool any() const { return continuity || pressure || viscosity; }
 };
 
+// The rigid plates pressing the cell (MODEL §2.4/§2.5 contact law), as the rigid_plates effect last placed and
+// measured them; engaged stays false in a scene without them. Kept by that effect with its state (it writes
+// them again after a load), so the world's own state format does not carry them.
+struct PlateReadings {
+    bool engaged = false;            // the plates have been placed against the cell
+    double axis_x = 0, axis_y = 1;   // unit compression axis: plate A's inward normal is -axis, plate B's +axis
+    double centre_x_m = 0, centre_y_m = 0;  // the point midway between the plates [m]
+    double separation_m = 0;         // plate surface to plate surface [m]
+    double gap_m = 0;                // between the wall's mid-lines: separation less twice the standoff r0 [m]
+    double contact_gap_m = 0;        // the gap when the plates first touched the cell (strain reference) [m]
+    double force_a_N = 0, force_b_N = 0;  // load the cell puts on each plate along its normal (pushing out > 0) [N]
+    double contact_a_m = 0, contact_b_m = 0;  // contact length on each plate (beads carrying >= half its largest bead load) [m]
+    double strain() const { return contact_gap_m > 0 ? 1.0 - gap_m / contact_gap_m : 0.0; }
+    double force_N() const { return 0.5 * (force_a_N + force_b_N); }
+    double contactLength_m() const { return 0.5 * (contact_a_m + contact_b_m); }
+};
+
 struct World {
     // Constants of the scene (MODEL Appendix A).
     double height_m = 100e-6;              // H, out-of-plane thickness of the slice
@@ -160,6 +177,8 @@ struct World {
 
     // Wall stiffness relative to the scene's modulus, s_k(X/X0) of MODEL §4.3 (written by wall_stiffening).
     double wall_modulus_factor = 1.0;
+
+    PlateReadings plates;                  // written by rigid_plates
 
     // Energies updated by the effects that own them.
     double wall_elastic_energy_J = 0;      // wall_spring (and wall_bending) stored energy [J]

@@ -23,5 +23,6 @@ EffectInfo shepardDensityInfo();      // shepard_density.cpp      MODEL §2.7 op
 EffectInfo drySolidsInfo();           // dry_solids.cpp           docs/drying.md (dry matter, apple 86.67 % water)
 EffectInfo turgorLawInfo();           // turgor_law.cpp           MODEL §4.3 (prescribed turgor-moisture law)
 EffectInfo wallStiffeningInfo();      // wall_stiffening.cpp      MODEL §4.3 (wall stiffness with moisture)
+EffectInfo rigidPlatesInfo();         // rigid_plates.cpp         docs/compression.md (MODEL §2.4/§2.5 contact)
 
 }  // namespace cellsim::effects

@@ -10,7 +10,8 @@ namespace {
 const char* kColumns =
     "t_s,step,turgor_Pa,turgor_all_Pa,young_laplace_Pa,osmotic_Pa,external_Pa,mass_kg,area_m2,perimeter_m,"
     "hull_perimeter_m,d_eq_m,d_feret_m,major_m,minor_m,mean_tension_N,hoop_strain,kinetic_J,wall_elastic_J,"
-    "water_balance_rel,max_speed_m_s,density_ratio_min,density_ratio_max,fluid_outside";
+    "water_balance_rel,max_speed_m_s,density_ratio_min,density_ratio_max,fluid_outside,"
+    "plate_gap_m,plate_strain,plate_force_N,contact_length_m";
 
 void row(std::ostream& o, const Measurements& m) {
     o << m.time_s << ',' << m.step << ',' << m.turgor_Pa << ',' << m.turgor_all_Pa << ',' << m.young_laplace_Pa << ','
@@ -18,7 +19,8 @@ void row(std::ostream& o, const Measurements& m) {
       << m.hull_perimeter_m << ',' << m.d_eq_m << ',' << m.d_feret_m << ',' << m.major_m << ',' << m.minor_m << ','
       << m.mean_tension_N << ',' << m.hoop_strain << ',' << m.kinetic_J << ',' << m.wall_elastic_J << ','
       << m.water_balance_rel << ',' << m.max_speed_m_s << ',' << m.density_ratio_min << ',' << m.density_ratio_max
-      << ',' << m.fluid_outside << '\n';
+      << ',' << m.fluid_outside << ',' << m.plate_gap_m << ',' << m.plate_strain << ',' << m.plate_force_N << ','
+      << m.contact_length_m << '\n';
 }
 
 // JSON numbers: non-finite values are not JSON, write null.
@@ -108,6 +110,15 @@ std::string summaryJson(const Simulation& sim, const Protocol& protocol, const M
     o << "  \"max_speed_m_s\": " << num(m.max_speed_m_s) << ",\n";
     o << "  \"fluid_outside\": " << m.fluid_outside << ",\n";
     o << "  \"wall_self_intersects\": " << (m.wall_self_intersects ? "true" : "false") << ",\n";
+    if (sim.world().plates.engaged) {
+        const PlateReadings& pl = sim.world().plates;
+        o << "  \"plate_gap_m\": " << num(pl.gap_m) << ",\n";
+        o << "  \"plate_contact_gap_m\": " << num(pl.contact_gap_m) << ",\n";
+        o << "  \"plate_strain\": " << num(pl.strain()) << ",\n";
+        o << "  \"plate_force_N\": " << num(pl.force_N()) << ",\n";
+        o << "  \"plate_forces_N\": [" << num(pl.force_a_N) << ", " << num(pl.force_b_N) << "],\n";
+        o << "  \"contact_length_m\": " << num(pl.contactLength_m()) << ",\n";
+    }
     const FreshReference& fr = protocol.fresh();
     if (fr.valid) {
         o << "  \"X_over_X0\": " << num(m.mass_kg / fr.mass_kg) << ",\n";
