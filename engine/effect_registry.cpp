@@ -28,7 +28,7 @@ const std::vector<EffectInfo>& effectRegistry() {
         // Drying mechanisms (docs/drying.md): Transport phase, after the exchange.
         effects::drySolidsInfo(),         effects::turgorLawInfo(),      effects::wallStiffeningInfo(),
         // Mechanical loading (docs/compression.md): a force effect.
-        effects::rigidPlatesInfo(),
+        effects::rigidPlatesInfo(),       effects::probeInfo(),
     };
     return table;
 }

@@ -301,6 +301,13 @@ Snapshot Simulation::snapshot() const {
         s.plate_strain = pl.strain();
         s.plate_force_N = pl.force_N();
     }
+    if (const ProbeReadings& pr = world_.probe; pr.engaged) {
+        s.probe_engaged = true;
+        s.probe_x_m = pr.x_m;
+        s.probe_y_m = pr.y_m;
+        s.probe_radius_m = pr.radius_m;
+        s.probe_force_N = pr.force_N();
+    }
     if (f.size() > 0) {
         double volume_m3 = 0;
         for (std::size_t a = 0; a < f.size(); ++a) volume_m3 += f.mass[a] / f.rho[a];

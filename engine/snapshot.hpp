@@ -33,6 +33,10 @@ struct Snapshot {
     double plate_separation_m = 0;                   // plate surface to surface [m]
     double plate_gap_m = 0, plate_strain = 0, plate_force_N = 0;  // mid-line gap [m], strain [1], mean load [N]
 
+    // The round indenter (the probe effect), drawn as a disc; absent when not engaged.
+    bool probe_engaged = false;
+    double probe_x_m = 0, probe_y_m = 0, probe_radius_m = 0, probe_force_N = 0;
+
     // Particles a health check flagged (indices into the fluid arrays / wall arrays); drawn highlighted.
     std::vector<std::uint32_t> flagged_fluid, flagged_wall;
 

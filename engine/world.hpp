@@ -2,6 +2,7 @@
 // The simulated state, structure-of-arrays, SI units throughout (MODEL §0.3 notation).
 // Time levels follow the Liu & Liu leapfrog (MODEL §5.1): positions at step n, velocities and densities at
 // half steps, "predicted" fields (v*, rho*) at step n for force evaluation.
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -135,6 +136,14 @@ struct PlateReadings {
     double contactLength_m() const { return 0.5 * (contact_a_m + contact_b_m); }
 };
 
+// The round indenter (probe effect) as it last was; engaged stays false without it. Kept like PlateReadings.
+struct ProbeReadings {
+    bool engaged = false;
+    double x_m = 0, y_m = 0, radius_m = 0;   // centre and radius [m]
+    double force_x_N = 0, force_y_N = 0;     // the force the cell puts on the probe [N]
+    double force_N() const { return std::sqrt(force_x_N * force_x_N + force_y_N * force_y_N); }
+};
+
 struct World {
     // Constants of the scene (MODEL Appendix A).
     double height_m = 100e-6;              // H, out-of-plane thickness of the slice
@@ -179,6 +188,7 @@ struct World {
     double wall_modulus_factor = 1.0;
 
     PlateReadings plates;                  // written by rigid_plates
+    ProbeReadings probe;                   // written by probe
 
     // Energies updated by the effects that own them.
     double wall_elastic_energy_J = 0;      // wall_spring (and wall_bending) stored energy [J]

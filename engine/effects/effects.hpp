@@ -24,5 +24,6 @@ EffectInfo drySolidsInfo();           // dry_solids.cpp           docs/drying.md
 EffectInfo turgorLawInfo();           // turgor_law.cpp           MODEL §4.3 (prescribed turgor-moisture law)
 EffectInfo wallStiffeningInfo();      // wall_stiffening.cpp      MODEL §4.3 (wall stiffness with moisture)
 EffectInfo rigidPlatesInfo();         // rigid_plates.cpp         docs/compression.md (MODEL §2.4/§2.5 contact)
+EffectInfo probeInfo();               // probe.cpp                docs/compression.md (the app's mouse indenter)
 
 }  // namespace cellsim::effects
