@@ -5,7 +5,7 @@ include(doctest)
 add_executable(engine_tests
   test_main.cpp test_kernels.cpp test_geometry.cpp test_effects.cpp test_effect_selection.cpp
   test_scene_input.cpp test_physics.cpp test_state.cpp test_drying.cpp test_drying_mechanisms.cpp
-  test_worker_pool.cpp test_fluid_pair_pass.cpp)
+  test_worker_pool.cpp test_fluid_pair_pass.cpp test_compression.cpp)
 target_link_libraries(engine_tests PRIVATE cellsim_engine doctest::doctest)
 target_compile_definitions(engine_tests PRIVATE
   CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
@@ -22,6 +22,12 @@ target_compile_definitions(hard_tests PRIVATE
   CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
 add_dependencies(hard_tests cellsim)
 doctest_discover_tests(hard_tests PROPERTIES LABELS hard)
+
+# Long physics checks (ctest -L long): the compression curves that take seconds each.
+add_executable(long_tests test_main.cpp test_compression_long.cpp)
+target_link_libraries(long_tests PRIVATE cellsim_engine doctest::doctest)
+target_compile_definitions(long_tests PRIVATE CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+doctest_discover_tests(long_tests PROPERTIES LABELS long)
 
 add_subdirectory(output)
 add_subdirectory(accuracy)
