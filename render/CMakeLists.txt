@@ -27,6 +27,7 @@ add_library(cellsim_render STATIC
   offscreen_target.cpp
   osmesa_context.cpp
   particle_spacing.cpp
+  loading_tools.cpp
   png_writer.cpp
   png_writer_queue.cpp
   renderer.cpp

@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "render/particle_spacing.hpp"
+#include "render/loading_tools.hpp"
 #include "render/wall_band.hpp"
 
 namespace cellsim::render {
@@ -35,6 +36,7 @@ void appendScene(const Snapshot& s, const RenderOptions& options, const FrameLay
     for (std::size_t k = 0; k < bead_count; ++k) beads_px[k] = view.toPixel(s.wall_x_m[k], s.wall_y_m[k]);
     const float band_px = static_cast<float>(s.wall_thickness_m * view.pixels_per_m);
     appendWallBand(beads_px, band_px, withAlpha(options.style.wall), out.wall);
+    appendLoadingTools(s, view, out.wall);  // plates or probe pressing the cell, when a scene has them
 
     if (options.show_beads) {
         const float bead_radius_px = std::max(1.5f, 0.22f * band_px);
