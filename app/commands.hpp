@@ -12,6 +12,7 @@ std::function<int()> addEffectsCommand(CLI::App& app);
 std::function<int()> addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 std::function<int()> addSweepStateCommand(CLI::App& app);  // cmd_sweep.cpp
 std::function<int()> addBenchCommand(CLI::App& app);       // cmd_bench.cpp
+std::function<int()> addCompressCommand(CLI::App& app);    // cmd_compress.cpp
 std::function<int()> addBenchAccuracyCommand(CLI::App& bench);  // cmd_bench_accuracy.cpp (a `bench` subcommand)
 #ifdef CELLSIM_HAVE_RENDER
 // `cellsim` with no arguments and no display (main_job.cpp): the default scene to ./cellsim-out/.

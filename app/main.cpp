@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
         a::addSweepCommand(app),
         a::addSweepStateCommand(app),
         a::addBenchCommand(app),
+        a::addCompressCommand(app),
 #ifdef CELLSIM_HAVE_RENDER
         a::addRenderCommand(app),
         a::addFigure3Command(app),
