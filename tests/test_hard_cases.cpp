@@ -71,6 +71,9 @@ TEST_CASE("hard: dt at 95 % of the stability limit") { checkGreen(runHard("dt_ne
 TEST_CASE("hard: long run, first 2e5 steps") { checkGreen(runHard("long_run", 1e-3)); }
 TEST_CASE("hard: stiff (beam) bending wall") { checkGreen(runHard("stiff_bending")); }
 TEST_CASE("hard: fluid seeded touching the wall") { checkGreen(runHard("touching_wall")); }
+TEST_CASE("hard: plates at 5x the speed of compression_fresh to a gap of 10 % of D0, and released") {
+    checkGreen(runHard("compression_deep"));
+}
 TEST_CASE("hard: extreme drying to X/X0 = 0.15") {
     const Outcome o = runHard("extreme_drying");
     checkGreen(o);
