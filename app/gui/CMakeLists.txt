@@ -17,6 +17,7 @@ add_library(cellsim_gui STATIC
   param_slider.cpp
   plot_widget.cpp
   plots_panel.cpp
+  press_tool.cpp
   reference_curves.cpp
   scene_catalog.cpp
   shortcuts.cpp

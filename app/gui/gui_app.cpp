@@ -21,6 +21,7 @@
 #include "app/gui/gui_style.hpp"
 #include "app/gui/menu_bar.hpp"
 #include "app/gui/plots_panel.hpp"
+#include "app/gui/press_tool.hpp"
 #include "app/gui/reference_curves.hpp"
 #include "app/gui/scene_catalog.hpp"
 #include "app/gui/shortcuts.hpp"
@@ -116,6 +117,7 @@ private:
     std::vector<ReferenceCurve> references_;
     UiState ui_;
     GuiActions actions_;
+    PressTool press_;  // plates and mouse probe (docs/compression.md)
     render::Renderer renderer_;
     ViewTarget view_;
     WindowCapture capture_;
@@ -155,6 +157,7 @@ Rect Session::drawUi(const EngineFrame& f) {
     ImGui::SetNextWindowSize(ImVec2(panel_w, height - menu_h));
     if (ImGui::Begin("Controls", nullptr, fixed)) {
         drawControls(f, actions_);
+        press_.draw(f, actions_, kMinPlotHeightPx * scale);
         ImGui::Spacing();
         ImGui::TextUnformatted("Live plots");
         ImGui::Separator();
@@ -215,6 +218,12 @@ void Session::drawCell(const EngineFrame& f, const Rect& rect, int fb_w, int fb_
     options.height_px = h;
     options.field = ui_.field;
     options.half_extent_m = ui_.view_half_extent_m;
+    {  // the mouse probe presses where the pointer is, in the picture's own pixels
+        const float mx = (io.MousePos.x - rect.x) * sx, my = (io.MousePos.y - rect.y) * sy;
+        const bool inside = !io.WantCaptureMouse && mx >= 0 && my >= 0 && mx < w && my < h;
+        press_.handleMouse(f, actions_, render::computeViewTransform(f.snapshot, options), mx, my, inside,
+                           ImGui::IsMouseDown(ImGuiMouseButton_Left));
+    }
     view_.bindForDrawing(w, h);
     renderer_.draw(f.snapshot, options);
     view_.blitToWindow(x, y_from_bottom);
