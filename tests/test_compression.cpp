@@ -62,7 +62,7 @@ TEST_CASE("rigid_plates: placed touching the wall, then each bead feels f0 [(r0/
     CHECK(relativeError(w.plates.strain(), 0.2 * r0 / (2 * y0)) <= 1e-9);
 }
 
-TEST_CASE("rigid_plates: any angle; fluid that reaches a plate is pushed back; off removes the plates") {
+TEST_CASE("rigid_plates: any angle, fluid that reaches a plate is pushed back, off removes the plates") {
     const double r0 = 1.5e-6, f0 = 5e-4;
     World w = twoBeads(40e-6);
     // Rotate the beads onto the x axis and the plates with them (axis 90 deg from y: (-1, 0)).
