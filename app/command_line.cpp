@@ -29,6 +29,7 @@ int dispatch(int argc, char** argv) {
         a::addSweepStateCommand(app),
         a::addBenchCommand(app),
         a::addValidateCommand(app),
+        a::addCompressCommand(app),
 #ifdef CELLSIM_HAVE_RENDER
         a::addRenderCommand(app),
         a::addFigure3Command(app),

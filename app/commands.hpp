@@ -15,6 +15,7 @@ std::function<int()> addEffectsCommand(CLI::App& app);
 std::function<int()> addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 std::function<int()> addSweepStateCommand(CLI::App& app);  // cmd_sweep.cpp
 std::function<int()> addBenchCommand(CLI::App& app);       // cmd_bench.cpp
+std::function<int()> addCompressCommand(CLI::App& app);    // cmd_compress.cpp
 std::function<int()> addBenchAccuracyCommand(CLI::App& bench);  // cmd_bench_accuracy.cpp (a `bench` subcommand)
 std::function<int()> addValidateCommand(CLI::App& app);    // cmd_validate.cpp
 #ifdef CELLSIM_HAVE_RENDER

@@ -19,7 +19,8 @@ target_link_libraries(cellsim_core PUBLIC Eigen3::Eigen Threads::Threads)
 add_library(cellsim_effects STATIC
   effects/effect_registry.cpp effects/fluid_pair_terms.cpp
   effects/continuity_density.cpp effects/dry_solids.cpp effects/leapfrog.cpp effects/morris_viscosity.cpp
-  effects/osmotic_transport.cpp effects/pressure.cpp effects/settling_damping.cpp effects/shepard_density.cpp
+  effects/osmotic_transport.cpp effects/pressure.cpp effects/probe.cpp effects/rigid_plates.cpp
+  effects/settling_damping.cpp effects/shepard_density.cpp
   effects/smoothing_rescale.cpp effects/turgor_law.cpp effects/wall_bending.cpp effects/wall_contraction.cpp
   effects/wall_dashpot.cpp effects/wall_fluid_contact.cpp effects/wall_mass_scaling.cpp effects/wall_spring.cpp
   effects/wall_stiffening.cpp effects/wall_wall_repulsion.cpp effects/xsph.cpp)
@@ -43,9 +44,10 @@ target_link_libraries(cellsim_run PUBLIC cellsim_step)
 add_library(cellsim_output STATIC output/run_outputs.cpp output/vtk_writer.cpp)
 target_link_libraries(cellsim_output PUBLIC cellsim_run)
 
-# Studies over many runs: the figure-4 tables and fits, CSV input.
-add_library(cellsim_study STATIC study/sweep.cpp)
-target_link_libraries(cellsim_study PUBLIC cellsim_core)
+# Studies over many runs and their references: the figure-4 tables and fits, CSV input, the compression study
+# and its membrane model.
+add_library(cellsim_study STATIC study/compression_reference.cpp study/compression_study.cpp study/sweep.cpp)
+target_link_libraries(cellsim_study PUBLIC cellsim_output)
 
 # Everything, for the app and the tests.
 add_library(cellsim_engine INTERFACE)

@@ -5,7 +5,7 @@ include(doctest)
 add_executable(engine_tests
   test_main.cpp test_kernels.cpp test_geometry.cpp test_effects.cpp test_effect_selection.cpp
   test_scene_input.cpp test_physics.cpp test_state.cpp test_drying.cpp test_drying_mechanisms.cpp
-  test_worker_pool.cpp test_fluid_pair_pass.cpp test_water_potential.cpp test_effect_physics.cpp)
+  test_worker_pool.cpp test_fluid_pair_pass.cpp test_water_potential.cpp test_effect_physics.cpp test_compression.cpp)
 target_link_libraries(engine_tests PRIVATE cellsim_engine doctest::doctest)
 target_compile_definitions(engine_tests PRIVATE
   CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
@@ -34,6 +34,12 @@ add_test(NAME "install: an installed binary finds its scenes" COMMAND bash ${CMA
 add_test(NAME validation_page
   COMMAND cellsim validate --out ${CMAKE_CURRENT_BINARY_DIR}/validation_page
           --check ${PROJECT_SOURCE_DIR}/docs/validation.md)
+
+# Long physics checks (ctest -L long): the compression curves that take seconds each.
+add_executable(long_tests test_main.cpp test_compression_long.cpp)
+target_link_libraries(long_tests PRIVATE cellsim_engine doctest::doctest)
+target_compile_definitions(long_tests PRIVATE CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+doctest_discover_tests(long_tests PROPERTIES LABELS long)
 
 add_subdirectory(output)
 add_subdirectory(reliability)
