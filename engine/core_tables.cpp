@@ -36,8 +36,10 @@ const std::vector<ParamSpec>& geometrySpecs() {
 
 const std::vector<ParamSpec>& numericsSpecs() {
     static const std::vector<ParamSpec> s = {
-        realParam("dt_s", "s", 5e-9, 1e-14, 1e-5,
-                  "time step (seed: 5e-9 s; MODEL §5.3 budget); with dt_mode = follow_limit, the largest step"),
+        realParam("dt_s", "s", 5e-9, 1e-11, 1e-5,
+                  "time step (seed: 5e-9 s; MODEL §5.3 budget); with dt_mode = follow_limit, the largest step. At "
+                  "least 1e-11 s (a microsecond in at most 1e5 steps; the smallest stability limit a scene in "
+                  "range reaches is ~1e-10 s); a stability limit below it is refused"),
         choiceParam("dt_mode", {"fixed", "follow_limit"}, 0,
                     "fixed dt, or dt = min(dt_s, dt_safety * stability limit) re-evaluated every sample interval "
                     "(the limit falls with h as a cell dries, MODEL §4.4.1 step 7)"),

@@ -1,5 +1,6 @@
 # What a user's input can do to the process: the real binary run with mutated scenes and bad command lines.
 add_executable(scene_mutation_fuzz scene_mutation_fuzz.cpp)
+target_link_libraries(scene_mutation_fuzz PRIVATE cellsim_engine)
 target_compile_definitions(scene_mutation_fuzz PRIVATE
   CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
 add_dependencies(scene_mutation_fuzz cellsim)

@@ -1,5 +1,6 @@
 // Scene-mutation fuzz test of the command line: every shipped scene, mutated (values swapped for 0, -1, 1e-300,
-// 1e300, NaN, inf, scaled by powers of ten; lines deleted, repeated or swapped; bytes changed; the file cut),
+// 1e300, NaN, inf, scaled by powers of ten, or set to an end of the key's documented range; lines deleted,
+// repeated or swapped; bytes changed; the file cut),
 // each run as `cellsim run --scene MUTANT --until 2e-8 --out DIR` by the real binary. Asserted for each: no
 // signal, no hang past the bound, an exit status of 0, 2 or 3; exit 2 writes nothing (DIR does not exist);
 // exit 0 and 3 write no NaN or infinity (timeseries.csv, stages.csv, summary.json). A finding is kept as a
@@ -15,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/effect.hpp"
+#include "engine/scene.hpp"
 #include "spawn.hpp"
 
 namespace fs = std::filesystem;
@@ -43,6 +46,24 @@ std::string joinLines(const std::vector<std::string>& lines) {
     return s;
 }
 
+// The spec of `key` in the table whose header ([table]) is the last one above line `at`; null if none.
+const cellsim::ParamSpec* specAbove(const std::vector<std::string>& lines, std::size_t at, const std::string& key) {
+    for (std::size_t i = at + 1; i-- > 0;) {
+        const std::string& l = lines[i];
+        if (l.size() < 3 || l[0] != '[' || l[1] == '[') continue;
+        const std::string table = l.substr(1, l.find(']') - 1);
+        const std::vector<cellsim::ParamSpec>* specs = nullptr;
+        for (const auto& [name, s] : cellsim::coreTables())
+            if (name == table) specs = s;
+        if (const cellsim::EffectInfo* e = cellsim::findEffect(table)) specs = &e->params;
+        if (!specs) return nullptr;
+        for (const auto& s : *specs)
+            if (s.key == key) return &s;
+        return nullptr;
+    }
+    return nullptr;
+}
+
 // One mutation of a scene file's text.
 std::string mutate(const std::string& text, std::mt19937_64& rng) {
     std::vector<std::string> lines = splitLines(text);
@@ -51,7 +72,29 @@ std::string mutate(const std::string& text, std::mt19937_64& rng) {
     static const std::regex number(R"(=\s*([-+]?[0-9][0-9_.eE+-]*))");
     static const char* values[] = {"0", "-1", "1e-300", "1e300", "nan", "inf", "-inf", "1e6", "2147483648",
                                    "-0.0", "1e-14", "1", "0.5", "99999999999", "-1e-300"};
-    switch (pick(7)) {
+    switch (pick(9)) {
+    case 7:
+    case 8: {  // a value set to an end of its documented range: inside the range, so it must run or be refused
+        std::vector<std::size_t> with_numbers;
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            if (lines[i].find('#') != 0 && std::regex_search(lines[i], number)) with_numbers.push_back(i);
+        if (with_numbers.empty()) break;
+        const std::size_t i = with_numbers[pick(with_numbers.size())];
+        std::string& l = lines[i];
+        const std::string key = l.substr(0, l.find_first_of(" =\t"));
+        const cellsim::ParamSpec* spec = specAbove(lines, i, key);
+        if (!spec || (spec->type != cellsim::ParamType::Real && spec->type != cellsim::ParamType::Integer)) break;
+        std::smatch m;
+        std::regex_search(l, m, number);
+        char buf[64];
+        const double v = pick(2) == 0 ? spec->min : spec->max;
+        if (spec->type == cellsim::ParamType::Integer) std::snprintf(buf, sizeof buf, "%.0f", v);
+        else std::snprintf(buf, sizeof buf, "%.17g", v);
+        std::string text = buf;
+        if (spec->type == cellsim::ParamType::Real && text.find_first_of(".e") == std::string::npos) text += ".0";
+        l = l.substr(0, static_cast<std::size_t>(m.position(1))) + text + l.substr(static_cast<std::size_t>(m.position(1) + m.length(1)));
+        break;
+    }
     case 0:
     case 1: {  // a value replaced (twice as likely: values are what users edit)
         std::vector<std::size_t> with_numbers;
