@@ -15,9 +15,11 @@ const std::vector<ParamSpec>& geometrySpecs() {
         intParam("wall_beads", 100, 3, 100000, "number of wall beads N_w (seed: 100); as many virtual beads"),
         realParam("wall_mass_kg", "kg", 1.77e-10, 1e-20, 1.0, "total wall mass, equal per bead (seed Table 1)"),
         intParam("fluid_particles", 500, 0, 1000000,
-                 "fluid particles N_f on a square lattice (seed: 500); the spacing is found to give this count"),
+                 "fluid particles N_f on a square lattice (seed: 500); the spacing is found to give this count. "
+                 "0 only with no fluid effects (the wall alone): a fluid effect then has no step limit and is refused"),
         realParam("fluid_spacing_m", "m", 0.0, 0.0, 1e-3,
-                  "lattice spacing Delta; 0 = the largest spacing that seeds at least fluid_particles (MODEL §1.4)"),
+                  "lattice spacing Delta; 0 = the largest spacing that seeds at least fluid_particles (MODEL §1.4); "
+                  "a spacing that seeds more than 1e6 particles is refused"),
         realParam("fluid_clearance_ratio", "1", 0.5, 0.0, 5.0,
                   "lattice points keep r <= R_w - ratio*Delta (MODEL §1.4 option B: 0.5)"),
         realParam("rest_density_kg_m3", "kg m^-3", 1000.0, 1.0, 1e5, "fluid reference density rho0 (MODEL §1.1)"),
