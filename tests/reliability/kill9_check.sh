@@ -31,6 +31,7 @@ kill_at_random() {
 
 check_run() {
   local out=$1
+  [ -d "$out" ] || return 0  # killed before it wrote anything: nothing there is consistent
   if [ -e "$out/PARTIAL" ]; then
     for f in timeseries.csv stages.csv summary.json; do [ -e "$out/$f" ] && bad "run: $f of an unfinished run"; done
   else
@@ -42,6 +43,7 @@ check_run() {
 
 check_render() {
   local out=$1 frames listed
+  [ -d "$out" ] || return 0
   [ -e "$out/manifest.csv" ] || { [ -e "$out/PARTIAL" ] || bad "render: no manifest and no PARTIAL"; return; }
   csv_whole "$out/manifest.csv"
   listed=$(( $(wc -l < "$out/manifest.csv") - 1 ))
@@ -59,6 +61,7 @@ check_render() {
 
 check_sweep() {
   local out=$1
+  [ -d "$out" ] || return 0
   if [ ! -e "$out/PARTIAL" ]; then
     for f in figure4.csv fits.csv figure4.gp; do [ -s "$out/$f" ] || bad "sweep: no $f and no PARTIAL"; done
   fi
