@@ -75,7 +75,7 @@ check_run "$dir/run"
 check_run "$dir/run"
 
 if "$bin" render --help > /dev/null 2>&1; then
-  echo "render: $(kill_at_random 4000 "$bin" render --scene fresh_cell --until 60e-6 --every 1e-6 --size 128x128 --out "$dir/render")"
+  echo "render: $(kill_at_random 4000 "$bin" render --scene fresh_cell --until 200e-6 --every 1e-6 --size 128x128 --out "$dir/render")"
   check_render "$dir/render"
   "$bin" render --scene fresh_cell --until 10e-6 --every 1e-6 --size 128x128 --out "$dir/render" > "$dir/log" 2>&1 ||
     bad "render: the rerun failed: $(tail -n 3 "$dir/log")"
