@@ -14,9 +14,11 @@ const std::vector<ParamSpec>& geometrySpecs() {
         intParam("wall_beads", 100, 3, 100000, "number of wall beads N_w (seed: 100); as many virtual beads"),
         realParam("wall_mass_kg", "kg", 1.77e-10, 1e-20, 1.0, "total wall mass, equal per bead (seed Table 1)"),
         intParam("fluid_particles", 500, 0, 1000000,
-                 "fluid particles N_f on a square lattice (seed: 500); the spacing is found to give this count"),
+                 "fluid particles N_f on a square lattice (seed: 500); the spacing is found to give this count. "
+                 "0 only with no fluid effects (the wall alone): a fluid effect then has no step limit and is refused"),
         realParam("fluid_spacing_m", "m", 0.0, 0.0, 1e-3,
-                  "lattice spacing Delta; 0 = the largest spacing that seeds at least fluid_particles (MODEL §1.4)"),
+                  "lattice spacing Delta; 0 = the largest spacing that seeds at least fluid_particles (MODEL §1.4); "
+                  "a spacing that seeds more than 1e6 particles is refused"),
         realParam("fluid_clearance_ratio", "1", 0.5, 0.0, 5.0,
                   "lattice points keep r <= R_w - ratio*Delta (MODEL §1.4 option B: 0.5)"),
         realParam("rest_density_kg_m3", "kg m^-3", 1000.0, 1.0, 1e5, "fluid reference density rho0 (MODEL §1.1)"),
@@ -35,8 +37,10 @@ const std::vector<ParamSpec>& geometrySpecs() {
 
 const std::vector<ParamSpec>& numericsSpecs() {
     static const std::vector<ParamSpec> s = {
-        realParam("dt_s", "s", 5e-9, 1e-14, 1e-5,
-                  "time step (seed: 5e-9 s; MODEL §5.3 budget); with dt_mode = follow_limit, the largest step"),
+        realParam("dt_s", "s", 5e-9, 1e-11, 1e-5,
+                  "time step (seed: 5e-9 s; MODEL §5.3 budget); with dt_mode = follow_limit, the largest step. At "
+                  "least 1e-11 s (a microsecond in at most 1e5 steps; the smallest stability limit a scene in "
+                  "range reaches is ~1e-10 s); a stability limit below it is refused"),
         choiceParam("dt_mode", {"fixed", "follow_limit"}, 0,
                     "fixed dt, or dt = min(dt_s, dt_safety * stability limit) re-evaluated every sample interval "
                     "(the limit falls with h as a cell dries, MODEL §4.4.1 step 7)"),

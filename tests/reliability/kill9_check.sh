@@ -31,6 +31,7 @@ kill_at_random() {
 
 check_run() {
   local out=$1
+  [ -d "$out" ] || return 0  # killed before it wrote anything: nothing there is consistent
   if [ -e "$out/PARTIAL" ]; then
     for f in timeseries.csv stages.csv summary.json; do [ -e "$out/$f" ] && bad "run: $f of an unfinished run"; done
   else
@@ -42,6 +43,7 @@ check_run() {
 
 check_render() {
   local out=$1 frames listed
+  [ -d "$out" ] || return 0
   [ -e "$out/manifest.csv" ] || { [ -e "$out/PARTIAL" ] || bad "render: no manifest and no PARTIAL"; return; }
   csv_whole "$out/manifest.csv"
   listed=$(( $(wc -l < "$out/manifest.csv") - 1 ))
@@ -59,6 +61,7 @@ check_render() {
 
 check_sweep() {
   local out=$1
+  [ -d "$out" ] || return 0
   if [ ! -e "$out/PARTIAL" ]; then
     for f in figure4.csv fits.csv figure4.gp; do [ -s "$out/$f" ] || bad "sweep: no $f and no PARTIAL"; done
   fi
@@ -72,7 +75,7 @@ check_run "$dir/run"
 check_run "$dir/run"
 
 if "$bin" render --help > /dev/null 2>&1; then
-  echo "render: $(kill_at_random 4000 "$bin" render --scene fresh_cell --until 60e-6 --every 1e-6 --size 128x128 --out "$dir/render")"
+  echo "render: $(kill_at_random 4000 "$bin" render --scene fresh_cell --until 200e-6 --every 1e-6 --size 128x128 --out "$dir/render")"
   check_render "$dir/render"
   "$bin" render --scene fresh_cell --until 10e-6 --every 1e-6 --size 128x128 --out "$dir/render" > "$dir/log" 2>&1 ||
     bad "render: the rerun failed: $(tail -n 3 "$dir/log")"
