@@ -15,6 +15,7 @@
 #include "app/scene_paths.hpp"
 #include "engine/core/input_error.hpp"
 #include "engine/core/atomic_file.hpp"
+#include "engine/scene/presets.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/step/simulation.hpp"
 
@@ -24,28 +25,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// fresh_cell at N_f fluid particles; the wall and the contact scale with the fluid spacing as in
-// assets/scenes/hard/fine.toml (N_w = 100 sqrt(N_f/500); r0, r_c, f0 in proportion), dt at 90 % of the limit,
-// `threads` threads inside the step.
+// fresh_cell at N_f fluid particles, the wall and the contact scaled with the fluid spacing by the resolution
+// rule (resolutionOverrides, as assets/scenes/hard/fine.toml), dt at 90 % of the limit, `threads` threads inside
+// the step. The scene's wall mass scaling stays: this is the cost of the step as fresh_cell runs it.
 Scene sceneAt(int n_fluid, int threads) {
     Scene s = loadScene(resolveScene("fresh_cell"));
-    const double scale = std::sqrt(n_fluid / 500.0);
-    auto set = [&](const std::string& a) { applyOverride(s, a); };
-    // Full precision: std::to_string keeps 6 decimals, which rounds 1.5e-6 m to 2e-6 m.
-    auto num = [](double v) {
-        std::ostringstream o;
-        o.precision(17);
-        o << v;
-        return o.str();
-    };
-    set("geometry.fluid_particles=" + std::to_string(n_fluid));
-    set("geometry.wall_beads=" + std::to_string(static_cast<int>(std::lround(100 * scale))));
-    set("wall_fluid_contact.zero_force_distance_m=" + num(3e-6 / scale));
-    set("wall_fluid_contact.cutoff_m=" + num(6e-6 / scale));
-    set("wall_fluid_contact.strength_N=" + num(6e-5 / scale));
-    set("numerics.dt_mode=follow_limit");
-    set("numerics.dt_safety=0.9");
-    set("numerics.threads=" + std::to_string(threads));
+    for (const std::string& o : resolutionOverrides(s, n_fluid)) applyOverride(s, o);
+    applyOverride(s, "numerics.dt_mode=follow_limit");
+    applyOverride(s, "numerics.dt_safety=0.9");
+    applyOverride(s, "numerics.threads=" + std::to_string(threads));
     return s;
 }
 

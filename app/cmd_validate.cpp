@@ -8,7 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/scene_paths.hpp"
-#include "app/validation_page.hpp"
+#include "engine/study/validation_page.hpp"
 #include "engine/core/input_error.hpp"
 #include "engine/core/atomic_file.hpp"
 

@@ -43,9 +43,11 @@ target_link_libraries(cellsim_run PUBLIC cellsim_step)
 add_library(cellsim_output STATIC output/run_outputs.cpp output/vtk_writer.cpp)
 target_link_libraries(cellsim_output PUBLIC cellsim_run)
 
-# Studies over many runs: the figure-4 tables and fits, CSV input.
-add_library(cellsim_study STATIC study/sweep.cpp)
-target_link_libraries(cellsim_study PUBLIC cellsim_core)
+# Studies over many runs: the figure-4 tables and fits, CSV input; the accuracy-versus-cost study and its chart;
+# the validation page.
+add_library(cellsim_study STATIC study/sweep.cpp study/accuracy_study.cpp study/pareto_chart.cpp
+  study/validation_page.cpp)
+target_link_libraries(cellsim_study PUBLIC cellsim_output)
 
 # Everything, for the app and the tests.
 add_library(cellsim_engine INTERFACE)

@@ -84,11 +84,15 @@ std::vector<std::string> resolutionOverrides(const Scene& scene, int fluid_parti
         const double kb = scene.table("wall_bending").real("stiffness_N_m_rad");
         out.push_back(assignment("wall_bending.stiffness_N_m_rad", kb / s));
     }
+    return out;
+}
+
+std::vector<std::string> physicalWallMassOverrides(const Scene& scene) {
     // The study's errors (and so the presets') are those of the physical wall inertia: wall mass scaling is a
     // steady-state accelerator and shifts the edge settling, hence the Young-Laplace reading, within its
     // +-2 % scatter (MODEL §0.4 P2; N_f = 250: +0.15 % at factor 1, +2.2 % at 2, +3.6 % at 4).
-    if (scene.hasEffect("wall_mass_scaling")) out.push_back("wall_mass_scaling.factor=1");
-    return out;
+    if (scene.hasEffect("wall_mass_scaling")) return {"wall_mass_scaling.factor=1"};
+    return {};
 }
 
 void useDensityEffect(Scene& scene, const std::string& name) {
@@ -109,6 +113,8 @@ void useDensityEffect(Scene& scene, const std::string& name) {
 
 std::vector<std::string> presetOverrides(const Scene& scene, const Preset& preset) {
     std::vector<std::string> out = resolutionOverrides(scene, preset.fluid_particles);
+    const std::vector<std::string> wall_mass = physicalWallMassOverrides(scene);
+    out.insert(out.end(), wall_mass.begin(), wall_mass.end());
     out.insert(out.end(), preset.overrides.begin(), preset.overrides.end());
     return out;
 }

@@ -48,11 +48,16 @@ std::string presetNames();                             // "classroom, balanced, 
 // as assets/scenes/hard/fine.toml does. Throws InputError for a scene without fluid.
 std::vector<std::string> resolutionOverrides(const Scene& scene, int fluid_particles);
 
+// "wall_mass_scaling.factor=1" when the scene has wall mass scaling, else nothing: the accuracy study and the
+// presets measure with the physical wall inertia (the scaling is a steady-state accelerator).
+std::vector<std::string> physicalWallMassOverrides(const Scene& scene);
+
 // Replace the scene's density effect (continuity_density or shepard_density) by `name`, with its default
 // table. Throws InputError for another name or a scene that has neither.
 void useDensityEffect(Scene& scene, const std::string& name);
 
-// The complete list of "table.key=value" a preset applies to this scene (resolution first).
+// The complete list of "table.key=value" a preset applies to this scene (resolution first, then the physical
+// wall mass, then the preset's own).
 std::vector<std::string> presetOverrides(const Scene& scene, const Preset& preset);
 
 // The largest of the preset's expected errors [%] (the y axis of docs/img/pareto.png).

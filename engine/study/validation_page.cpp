@@ -1,4 +1,4 @@
-#include "app/validation_page.hpp"
+#include "engine/study/validation_page.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "engine/core/kernel.hpp"
 #include "engine/step/simulation.hpp"
 
-namespace cellsim::app {
+namespace cellsim {
 
 namespace {
 
@@ -243,4 +243,4 @@ std::vector<std::string> comparePages(const std::string& expected, const std::st
     return out;
 }
 
-}  // namespace cellsim::app
+}  // namespace cellsim

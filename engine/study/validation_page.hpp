@@ -9,7 +9,7 @@
 #include "engine/run/protocol.hpp"
 #include "engine/scene/scene.hpp"
 
-namespace cellsim::app {
+namespace cellsim {
 
 // One scene's protocol run to its end, with what was watched at every sample.
 struct ValidationRun {
@@ -34,4 +34,4 @@ std::string validationPage(const ValidationRun& fresh_cell, const ValidationRun&
 std::vector<std::string> comparePages(const std::string& expected, const std::string& expected_name,
                                       const std::string& fresh, double relative_tolerance);
 
-}  // namespace cellsim::app
+}  // namespace cellsim
