@@ -98,7 +98,7 @@ struct AccuracyFits {
 };
 
 // Richardson estimate of the error of a fine result with order-p convergence in the spacing, from a coarse one:
-// |fine - coarse| / ((coarse_spacing / fine_spacing)^p - 1), as a percentage of |fine|.
+// |fine - coarse| / ((coarse_spacing / fine_spacing)^p - 1), as a percentage of fine (a positive quantity).
 double richardsonErrorPct(double fine, double coarse, double fine_spacing_m, double coarse_spacing_m, double order);
 
 // The finest usable run of the resolution group is the reference of the "vs finest" errors. Runs at its own
