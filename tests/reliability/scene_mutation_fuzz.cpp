@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/effect.hpp"
-#include "engine/scene.hpp"
+#include "engine/effects/effect.hpp"
+#include "engine/scene/scene.hpp"
 #include "spawn.hpp"
 
 namespace fs = std::filesystem;
