@@ -141,6 +141,7 @@ TEST_CASE("hard: fluid seeded touching the wall") {
     const Outcome o = runHard("touching_wall");
     checkGreen(o);
     checkSteadyTurgor(o, 300e3);
+}
 TEST_CASE("hard: plates at 5x the speed of compression_fresh to a gap of 10 % of D0, and released") {
     checkGreen(runHard("compression_deep"));
 }
