@@ -433,7 +433,7 @@ TEST_CASE("pressure: the background pressure loads every wall bead inwards with 
     // p_b acts on the fluid in the momentum equation and, balanced, on the outside of the wall (MODEL §4.4.1
     // step 1): half of p_b H l on each end bead of a segment of length l, along its inward normal. On a regular
     // ring the two halves at a bead add to p_b H l cos(pi/N) towards the centre, and the ring's sum vanishes.
-    Simulation sim = simulation(R"("pressure", "leapfrog")", R"(
+    Simulation sim = simulation(R"("continuity_density", "pressure", "leapfrog")", R"(
 [geometry]
 fluid_particles = 50
 [numerics]
