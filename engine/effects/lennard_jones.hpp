@@ -1,7 +1,11 @@
 #pragma once
 // Lennard-Jones-type contact law shared by the wall-fluid and wall-wall effects (MODEL §2.4, §2.5):
 //   F(r) = f0 [ (r0/r)^p1 - (r0/r)^p2 ]   (> 0 repulsive), zero at r = r0.
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "engine/core/world.hpp"
 
 namespace cellsim::effects {
 
@@ -49,5 +53,18 @@ private:
     int p1_, p2_;
     double shift_, s_lin_, phi_lin_ = 0, slope_lin_ = 0;
 };
+
+// Time-step limit [s] of a rigid body (the plates, the probe) pressing particles with this law: 2/omega
+// (leapfrog, MODEL §5.3) of the lightest particle it can touch on the pair stiffness f0 |phi'(0.8)| / r0 at the
+// bounded law's stiffest point, and a travel of at most r0/10 per step at speed_m_s.
+inline double rigidContactStepLimit_s(const World& world, double f0_N, double r0_m, int p1, int p2,
+                                      double speed_m_s) {
+    const double k = f0_N * ljShapeSlope(0.8, p1, p2) / r0_m;
+    double m = world.wall.size() && !world.wall.fixed ? world.wall.bead_mass_kg : 1e300;
+    for (double mf : world.fluid.mass) m = std::min(m, mf);
+    double dt = m < 1e300 ? 2.0 / std::sqrt(k / m) : std::numeric_limits<double>::infinity();
+    if (speed_m_s > 0) dt = std::min(dt, 0.1 * r0_m / speed_m_s);
+    return dt;
+}
 
 }  // namespace cellsim::effects

@@ -73,12 +73,8 @@ public:
 
     StepLimit stepLimit(const World& world) const override {
         if (!enabled_ || f0_N_ <= 0) return {};
-        const double k = f0_N_ * ljShapeSlope(0.8, 12, 4) / r0_m_;
-        double m = world.wall.size() && !world.wall.fixed ? world.wall.bead_mass_kg : 1e300;
-        for (double mf : world.fluid.mass) m = std::min(m, mf);
-        double dt = m < 1e300 ? 2.0 / std::sqrt(k / m) : std::numeric_limits<double>::infinity();
-        if (speed_m_s_ > 0) dt = std::min(dt, 0.1 * r0_m_ / speed_m_s_);
-        return {dt, "probe contact 2/omega at s = 0.8 r0, probe travel r0/10 per step"};
+        return {rigidContactStepLimit_s(world, f0_N_, r0_m_, 12, 4, speed_m_s_),
+                "probe contact 2/omega at s = 0.8 r0, probe travel r0/10 per step"};
     }
 
     void serializeState(StateArchive& ar) override {

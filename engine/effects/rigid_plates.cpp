@@ -54,12 +54,8 @@ public:
         // Pair stiffness f0 |phi'(0.8)| / r0 (the bounded law's stiffest) on the lighter of a wall bead and a
         // fluid particle against an immovable plate; a plate may move at most r0/10 per step.
         if (mode_ == kOff || f0_N_ <= 0) return {};
-        const double k = f0_N_ * ljShapeSlope(0.8, p1_, p2_) / r0_m_;
-        double m = world.wall.size() && !world.wall.fixed ? world.wall.bead_mass_kg : 1e300;
-        for (double mf : world.fluid.mass) m = std::min(m, mf);
-        double dt = m < 1e300 ? 2.0 / std::sqrt(k / m) : std::numeric_limits<double>::infinity();
-        if (speed_m_s_ > 0) dt = std::min(dt, 0.1 * r0_m_ / speed_m_s_);
-        return {dt, "rigid plates contact 2/omega at s = 0.8 r0, plate travel r0/10 per step"};
+        return {rigidContactStepLimit_s(world, f0_N_, r0_m_, p1_, p2_, speed_m_s_),
+                "rigid plates contact 2/omega at s = 0.8 r0, plate travel r0/10 per step"};
     }
 
     void serializeState(StateArchive& ar) override {
