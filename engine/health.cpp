@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/geometry.hpp"
+#include "engine/shape_metrics.hpp"
 
 namespace cellsim {
 
@@ -18,6 +19,8 @@ const char* monitorName(Monitor m) {
     case Monitor::SelfIntersection: return "wall_self_intersection";
     case Monitor::FluidOutside: return "fluid_outside";
     case Monitor::WaterBalance: return "water_balance";
+    case Monitor::WallPetals: return "wall_petals";
+    case Monitor::FluidVoids: return "fluid_voids";
     case Monitor::Count: break;
     }
     return "?";
@@ -34,6 +37,15 @@ const std::vector<ParamSpec>& healthSpecs() {
         realParam("max_bond_stretch", "1", 1.5, 1.0, 100.0, "fail when any wall element exceeds l/l0 = this"),
         realParam("max_water_balance", "1", 1e-9, 0.0, 1.0,
                   "fail when |M - M(0) - integral of the flux| / M exceeds this"),
+        intParam("min_lobe_particles", 10, 0, 1000000,
+                 "fail when a wall lobe (the ring behind a neck of two beads < 2 r0 apart) holds fluid but fewer "
+                 "particles than this: the wall has collapsed around single particles (MODEL §4.4: 10); 0 = off"),
+        realParam("max_void_fraction", "1", 0.05, 0.0, 1.0,
+                  "fail when the empty area inside the wall, away from its contact layer, exceeds this fraction: "
+                  "the fluid has torn or clumped inside a collapsed wall (MODEL §4.4: 5 %); 0 = off"),
+        intParam("shape_check_interval", 10, 1, 1000000,
+                 "run the two shape monitors (wall_petals, fluid_voids) at every this many-th check: they cost "
+                 "about a step each"),
     };
     return s;
 }
@@ -45,6 +57,9 @@ HealthLimits HealthLimits::fromTable(const ParamSet& t, double c0) {
     l.density_ratio_max = t.real("density_ratio_max");
     l.max_bond_stretch = t.real("max_bond_stretch");
     l.max_water_balance = t.real("max_water_balance");
+    l.min_lobe_particles = static_cast<int>(t.integer("min_lobe_particles"));
+    l.max_void_fraction = t.real("max_void_fraction");
+    l.shape_check_interval = static_cast<int>(t.integer("shape_check_interval"));
     l.sound_speed_m_s = c0;
     return l;
 }
@@ -62,7 +77,7 @@ std::string listOf(const std::vector<std::uint32_t>& v, const char* kind) {
 
 }  // namespace
 
-HealthReport checkHealth(const World& world, const Measurements& m, const HealthLimits& lim) {
+HealthReport checkHealth(const World& world, const Measurements& m, const HealthLimits& lim, const ShapeMetrics* shape) {
     HealthReport r;
     const auto& f = world.fluid;
     const auto& w = world.wall;
@@ -79,6 +94,17 @@ HealthReport checkHealth(const World& world, const Measurements& m, const Health
     r.margin[static_cast<int>(Monitor::FluidOutside)] = f.size() ? static_cast<double>(m.fluid_outside) : 0.0;
     r.margin[static_cast<int>(Monitor::WaterBalance)] =
         lim.max_water_balance > 0 ? m.water_balance_rel / lim.max_water_balance : 0.0;
+    // The soundness criteria of a dried cell (MODEL §4.4), when due. Petals, "no wall lobe encloses fewer than
+    // 10 fluid particles": margin limit / fewest particles in a lobe that holds fluid (a lobe of exactly the
+    // limit is healthy, 1; no lobe, 0). Voids, "void fraction <= 5 %": margin void fraction / limit.
+    if (shape && w.size() >= 3 && f.size() > 0) {
+        const bool any = shape->necks > shape->empty_lobes;
+        if (lim.min_lobe_particles > 0)
+            r.margin[static_cast<int>(Monitor::WallPetals)] =
+                any ? static_cast<double>(lim.min_lobe_particles) / std::max(shape->min_lobe_particles, 1) : 0.0;
+        if (lim.max_void_fraction > 0)
+            r.margin[static_cast<int>(Monitor::FluidVoids)] = shape->void_fraction / lim.max_void_fraction;
+    }
 
     // The first failing monitor, in the order of the enum (non-finite first: it explains the others).
     int failed = -1;
@@ -92,6 +118,8 @@ HealthReport checkHealth(const World& world, const Measurements& m, const Health
     if (failed < 0) return r;
     r.ok = false;
     r.failed = static_cast<Monitor>(failed);
+    WallLobes lobes;  // where the smallest lobe is, to name its beads
+    if (r.failed == Monitor::WallPetals) lobes = wallLobes(world, world.contact_r0_m);
 
     // Collect the offending particles.
     const double vlim = lim.max_mach * lim.sound_speed_m_s;
@@ -122,6 +150,11 @@ HealthReport checkHealth(const World& world, const Measurements& m, const Health
         case Monitor::BondStretch:
             bad = !(std::hypot(w.x[k1] - w.x[k], w.y[k1] - w.y[k]) <= lim.max_bond_stretch * w.rest_length_m[k]);
             break;
+        case Monitor::WallPetals: {  // the beads around the smallest lobe
+            const std::size_t from = lobes.smallest_first, n = lobes.smallest_count;
+            bad = (k + nw - from) % nw < n;
+            break;
+        }
         case Monitor::SelfIntersection:  // beads whose element crosses a non-adjacent one
             for (std::size_t j = 0; j < nw && !bad; ++j)
                 if (j != k && (j + 1) % nw != k && j != k1) bad = edgesCross(poly, k, j);
@@ -142,6 +175,15 @@ HealthReport checkHealth(const World& world, const Measurements& m, const Health
     case Monitor::SelfIntersection: o << "the wall polygon crosses itself"; break;
     case Monitor::FluidOutside: o << m.fluid_outside << " fluid particles outside the wall polygon"; break;
     case Monitor::WaterBalance: o << "water balance " << m.water_balance_rel << " exceeds " << lim.max_water_balance; break;
+    case Monitor::WallPetals:
+        o << "the wall has collapsed round single particles: a lobe of the wall holds only " << lobes.min_lobe_particles
+          << " fluid particles (limit " << lim.min_lobe_particles << ", " << lobes.necks << " necks; MODEL §4.4)";
+        break;
+    case Monitor::FluidVoids:
+        o << "the fluid no longer fills the wall: void fraction " << shape->void_fraction << " (limit "
+          << lim.max_void_fraction << "), " << shape->fluid_pieces << " fluid pieces, wall area / fluid area "
+          << shape->area_balance << " (MODEL §4.4: a collapsed, tangled cell)";
+        break;
     case Monitor::Count: break;
     }
     if (!r.fluid.empty()) o << "; fluid: " << listOf(r.fluid, "particle");

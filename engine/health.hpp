@@ -9,13 +9,14 @@
 
 #include "engine/diagnostics.hpp"
 #include "engine/param.hpp"
+#include "engine/shape_metrics.hpp"
 #include "engine/state_archive.hpp"
 #include "engine/world.hpp"
 
 namespace cellsim {
 
 enum class Monitor : int { Finite = 0, Speed, DensityLow, DensityHigh, BondStretch, SelfIntersection, FluidOutside,
-                           WaterBalance, Count };
+                           WaterBalance, WallPetals, FluidVoids, Count };
 constexpr int kMonitorCount = static_cast<int>(Monitor::Count);
 const char* monitorName(Monitor m);
 
@@ -24,6 +25,9 @@ struct HealthLimits {
     double density_ratio_min = 0.7, density_ratio_max = 1.5;  // rho / rho0
     double max_bond_stretch = 1.5;  // l / l0
     double max_water_balance = 1e-9;
+    int min_lobe_particles = 10;    // a wall lobe holding fewer fluid particles is a collapsed wall (MODEL §4.4)
+    double max_void_fraction = 0.05;  // empty area inside the fluid body (MODEL §4.4); 0 = off
+    int shape_check_interval = 10;  // the two shape monitors run at every this many-th check (on the sample grid)
     double sound_speed_m_s = 141.4;
     static HealthLimits fromTable(const ParamSet& health, double sound_speed_m_s);
 };
@@ -36,7 +40,10 @@ struct HealthReport {
     std::array<double, kMonitorCount> margin{};  // value / limit of each monitor at this check
 };
 
-HealthReport checkHealth(const World& world, const Measurements& m, const HealthLimits& limits);
+// shape: the MODEL §4.4 metrics of this state when the shape monitors are due (Runner: every
+// shape_check_interval-th check), else nullptr (their margins are then 0 for this check).
+HealthReport checkHealth(const World& world, const Measurements& m, const HealthLimits& limits,
+                         const ShapeMetrics* shape = nullptr);
 
 // Worst margin seen per monitor over a run.
 struct HealthRecord {

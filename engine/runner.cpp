@@ -101,9 +101,17 @@ bool Runner::advance(const RunTarget& target) {
         return false;
     }
     const Measurements m = sampled ? protocol_.last() : sim_.measure();
-    const HealthReport r = checkHealth(sim_.world(), m, limits_);
     // The record counts the fixed sample grid only, so a run continued from a saved state reports the same.
     const bool on_grid = sim_.world().step % protocol_.sampleSteps() == 0;
+    // The shape monitors at every shape_check_interval-th point of the sample grid (by step number, so a
+    // continued run checks the same steps).
+    const std::uint64_t grid_index = sim_.world().step / protocol_.sampleSteps();
+    ShapeMetrics shape;
+    const bool shape_due = on_grid && limits_.shape_check_interval > 0 &&
+                           grid_index % static_cast<std::uint64_t>(limits_.shape_check_interval) == 0 &&
+                           (limits_.max_void_fraction > 0 || limits_.min_lobe_particles > 0);
+    if (shape_due) shape = measureShape(sim_.world(), sim_.world().contact_r0_m);
+    const HealthReport r = checkHealth(sim_.world(), m, limits_, shape_due ? &shape : nullptr);
     if (on_grid) record_.add(r);
     if (!r.ok) {
         failure_ = r;

@@ -18,6 +18,53 @@ std::size_t root(std::vector<std::size_t>& parent, std::size_t a) {
 
 }  // namespace
 
+WallLobes wallLobes(const World& world, double r0) {
+    WallLobes lobes;
+    const auto& f = world.fluid;
+    const auto& w = world.wall;
+    const std::size_t nf = f.size(), nw = w.size();
+    lobes.min_lobe_particles = static_cast<int>(nf);
+    if (nw < 3) return lobes;
+    // Lobes: behind each neck (beads k, l at least 3 apart along the ring, closer than 2 r0), the smaller side
+    // of the ring; count the fluid particles inside that sub-polygon. A lobe with no fluid at all is a fold of
+    // wall on wall (a pleat of a crumpled wall), not a petal: it is counted apart (empty_lobes), and whatever
+    // space it encloses beyond the contact standoff shows in the void fraction; min_lobe_particles is the
+    // fewest particles over lobes that hold fluid (MODEL §4.4's criterion is aimed at single-particle petals). The smaller side must also be at least
+    // three neck widths (6 r0) long, or it cannot close a loop: a wall whose rest length has shrunk (contraction,
+    // turgor_law: 3 l0 = 5.7 um < 2 r0 at l0/l0,fresh = 0.4) would otherwise count every gentle bend as a neck.
+    std::vector<double> arc(nw + 1, 0.0);  // arc[i]: wall length from bead 0 to bead i [m]
+    for (std::size_t i = 0; i < nw; ++i) {
+        const std::size_t i1 = (i + 1 == nw) ? 0 : i + 1;
+        arc[i + 1] = arc[i] + std::hypot(w.x[i1] - w.x[i], w.y[i1] - w.y[i]);
+    }
+    for (std::size_t k = 0; k < nw; ++k)
+        for (std::size_t l = k + 3; l < nw; ++l) {
+            const std::size_t ring = std::min(l - k, nw - (l - k));
+            if (ring < 3 || std::hypot(w.x[k] - w.x[l], w.y[k] - w.y[l]) >= 2 * r0) continue;
+            const double inner = arc[l] - arc[k], side = std::min(inner, arc[nw] - inner);
+            if (side < 6 * r0) continue;
+            ++lobes.necks;
+            std::vector<double> lx, ly;
+            const bool inner_smaller = (l - k) <= nw / 2;
+            const std::size_t start = inner_smaller ? k : l, count = inner_smaller ? l - k + 1 : nw - (l - k) + 1;
+            for (std::size_t i = 0; i < count; ++i) {
+                lx.push_back(w.x[(start + i) % nw]);
+                ly.push_back(w.y[(start + i) % nw]);
+            }
+            const Polygon lobe{lx, ly};
+            int n = 0;
+            for (std::size_t a = 0; a < nf; ++a) n += pointInPolygon(lobe, f.x[a], f.y[a]);
+            if (n == 0)
+                ++lobes.empty_lobes;
+            else if (n < lobes.min_lobe_particles || lobes.smallest_count == 0) {
+                lobes.min_lobe_particles = std::min(lobes.min_lobe_particles, n);
+                lobes.smallest_first = start;
+                lobes.smallest_count = count;
+            }
+        }
+    return lobes;
+}
+
 ShapeMetrics measureShape(const World& world, double r0) {
     ShapeMetrics s;
     const auto& f = world.fluid;
@@ -111,41 +158,10 @@ ShapeMetrics measureShape(const World& world, double r0) {
     s.fluid_pieces = 0;
     for (std::size_t a = 0; a < nf; ++a) s.fluid_pieces += root(parent, a) == a;
 
-    // Lobes: behind each neck (beads k, l at least 3 apart along the ring, closer than 2 r0), the smaller side
-    // of the ring; count the fluid particles inside that sub-polygon. A lobe with no fluid at all is a fold of
-    // wall on wall (a pleat of a crumpled wall), not a petal: it is counted apart (empty_lobes), and whatever
-    // space it encloses beyond the contact standoff shows in the void fraction; min_lobe_particles is the
-    // fewest particles over lobes that hold fluid (MODEL §4.4's criterion is aimed at single-particle petals). The smaller side must also be at least
-    // three neck widths (6 r0) long, or it cannot close a loop: a wall whose rest length has shrunk (contraction,
-    // turgor_law: 3 l0 = 5.7 um < 2 r0 at l0/l0,fresh = 0.4) would otherwise count every gentle bend as a neck.
-    std::vector<double> arc(nw + 1, 0.0);  // arc[i]: wall length from bead 0 to bead i [m]
-    for (std::size_t i = 0; i < nw; ++i) {
-        const std::size_t i1 = (i + 1 == nw) ? 0 : i + 1;
-        arc[i + 1] = arc[i] + std::hypot(w.x[i1] - w.x[i], w.y[i1] - w.y[i]);
-    }
-    s.min_lobe_particles = static_cast<int>(nf);
-    for (std::size_t k = 0; k < nw; ++k)
-        for (std::size_t l = k + 3; l < nw; ++l) {
-            const std::size_t ring = std::min(l - k, nw - (l - k));
-            if (ring < 3 || std::hypot(w.x[k] - w.x[l], w.y[k] - w.y[l]) >= 2 * r0) continue;
-            const double inner = arc[l] - arc[k], side = std::min(inner, arc[nw] - inner);
-            if (side < 6 * r0) continue;
-            ++s.necks;
-            std::vector<double> lx, ly;
-            const bool inner_smaller = (l - k) <= nw / 2;
-            const std::size_t start = inner_smaller ? k : l, count = inner_smaller ? l - k + 1 : nw - (l - k) + 1;
-            for (std::size_t i = 0; i < count; ++i) {
-                lx.push_back(w.x[(start + i) % nw]);
-                ly.push_back(w.y[(start + i) % nw]);
-            }
-            const Polygon lobe{lx, ly};
-            int n = 0;
-            for (std::size_t a = 0; a < nf; ++a) n += pointInPolygon(lobe, f.x[a], f.y[a]);
-            if (n == 0)
-                ++s.empty_lobes;
-            else
-                s.min_lobe_particles = std::min(s.min_lobe_particles, n);
-        }
+    const WallLobes lobes = wallLobes(world, r0);
+    s.necks = lobes.necks;
+    s.empty_lobes = lobes.empty_lobes;
+    s.min_lobe_particles = lobes.min_lobe_particles;
     return s;
 }
 

@@ -19,6 +19,14 @@ struct ShapeMetrics {
     int necks = 0;                   // wall necks: beads >= 3 apart and >= 6 r0 of wall apart on the ring, < 2 r0 apart in space
 };
 
+// The wall's necks and what lies behind them (the lobe part of ShapeMetrics; also a health monitor).
+struct WallLobes {
+    int necks = 0, empty_lobes = 0;
+    int min_lobe_particles = 0;  // fewest fluid particles behind a neck that holds fluid; all of them if none
+    std::size_t smallest_first = 0, smallest_count = 0;  // that lobe's beads: smallest_count from smallest_first
+};
+WallLobes wallLobes(const World& world, double contact_r0_m);
+
 // contact_r0_m: the wall-fluid contact distance r0 (the standoff of the fluid from the wall line).
 ShapeMetrics measureShape(const World& world, double contact_r0_m);
 

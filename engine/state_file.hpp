@@ -10,7 +10,7 @@
 namespace cellsim {
 
 // 2: dry-matter shares, wall modulus factor; 3: contact pairs carry their force-cutoff split as well
-constexpr std::uint32_t kStateFormatVersion = 3;
+constexpr std::uint32_t kStateFormatVersion = 4;
 
 // The serialized payload of a run: simulation, protocol and health record (what follows a state file's header).
 // The state as bytes; `reuse` lends its memory (pass the previous capture to overwrite it).

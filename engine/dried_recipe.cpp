@@ -1,0 +1,33 @@
+#include "engine/dried_recipe.hpp"
+
+#include <iterator>
+
+namespace cellsim {
+
+std::string driedRecipeMissing(const Scene& scene) {
+    std::string missing;
+    const auto add = [&](const std::string& what) { missing += (missing.empty() ? "" : ", ") + what; };
+    if (!scene.hasEffect("osmotic_transport")) add("no water transport (osmotic_transport)");
+    if (!scene.hasEffect("pressure") || scene.table("pressure").real("background_pressure_Pa") <= 0)
+        add("no background pressure (pressure.background_pressure_Pa = 0; recipe 1e5 Pa)");
+    if (scene.hasEffect("wall_fluid_contact")) {
+        const ParamSet& c = scene.table("wall_fluid_contact");
+        if (c.real("cutoff_m") > c.real("zero_force_distance_m"))
+            add("an attractive wall-fluid contact (cutoff_m > zero_force_distance_m; recipe: cut at r0)");
+    }
+    if (!scene.hasEffect("wall_bending") || scene.table("wall_bending").real("stiffness_N_m_rad") <= 0)
+        add("no wall bending (wall_bending; recipe 3e-10 N m/rad)");
+    if (!scene.hasEffect("smoothing_rescale")) add("no smoothing-length rescale (smoothing_rescale)");
+    return missing;
+}
+
+const DriedSwitch* driedSwitches(int& count) {
+    static const DriedSwitch list[] = {
+        {"osmotic_transport", "osmotic_law", 1.0},  // "van_t_hoff" (MODEL §3.5)
+        {"smoothing_rescale", "enabled", 1.0},      // MODEL §4.4.1 step 5
+    };
+    count = static_cast<int>(std::size(list));
+    return list;
+}
+
+}  // namespace cellsim
