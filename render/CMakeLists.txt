@@ -5,6 +5,9 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)   # libstb: stb_truetype, stb_image_write
+# FFmpeg's libraries (Debian 12: libavcodec59 with libx264): H.264 MP4 video (video_writer.cpp).
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)  # the frames' PNG encoder (png_writer.cpp)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 find_package(Threads REQUIRED)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedResources.cmake)
 
@@ -33,13 +36,14 @@ add_library(cellsim_render STATIC
   scale_bar.cpp
   scene_builder.cpp
   side_by_side.cpp
+  video_writer.cpp
   view_transform.cpp
   wall_band.cpp)
 # Headers are included as "render/xxx.hpp", next to "engine/snapshot.hpp".
 target_include_directories(cellsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cellsim_render
   PUBLIC cellsim_snapshot Threads::Threads
-  PRIVATE PkgConfig::OSMESA PkgConfig::STB)
+  PRIVATE PkgConfig::OSMESA PkgConfig::STB PkgConfig::LIBPNG PkgConfig::FFMPEG)
 
 # Shaders are globbed (a new one is picked up on the next build); fonts from fonts-dejavu-core.
 file(GLOB CELLSIM_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../shaders/*.glsl)

@@ -6,7 +6,11 @@
 
 namespace cellsim::render {
 
-ColourScale resolveColourScale(const std::vector<double>& values_si, const RenderOptions& options) {
+double colourCentre(const Snapshot& snapshot, Field field) {
+    return field == Field::Pressure && !snapshot.fluid_pressure_Pa.empty() ? snapshot.turgor_Pa : NAN;
+}
+
+ColourScale resolveColourScale(const std::vector<double>& values_si, const RenderOptions& options, double centre_si) {
     ColourScale scale;
     scale.map = options.colour_map;
     double lo = options.range.min, hi = options.range.max;
@@ -24,6 +28,17 @@ ColourScale resolveColourScale(const std::vector<double>& values_si, const Rende
             const double last = static_cast<double>(finite.size() - 1);
             lo = finite[static_cast<std::size_t>(std::floor(0.02 * last))];
             hi = finite[static_cast<std::size_t>(std::ceil(0.98 * last))];
+        }
+        if (std::isfinite(centre_si) && !finite.empty() && options.colour_map != ColourMapKind::BlueWhiteRed) {
+            // Twice the 75th percentile of the deviation: about 2.3 standard deviations of a normal interior.
+            std::vector<double> deviation;
+            deviation.reserve(finite.size());
+            for (double v : finite) deviation.push_back(std::abs(v - centre_si));
+            const std::size_t q = static_cast<std::size_t>(std::ceil(0.75 * static_cast<double>(deviation.size() - 1)));
+            std::nth_element(deviation.begin(), deviation.begin() + static_cast<std::ptrdiff_t>(q), deviation.end());
+            const double span = 2.0 * deviation[q];
+            lo = centre_si - span;
+            hi = centre_si + span;
         }
         if (options.colour_map == ColourMapKind::BlueWhiteRed) {
             const double reach = std::max(std::abs(lo), std::abs(hi));

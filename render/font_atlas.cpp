@@ -52,6 +52,11 @@ std::string_view fontData(FontFace face) {
 
 }  // namespace
 
+bool atlasHasCodepoint(int codepoint) {
+    static const std::vector<int> codepoints = atlasCodepoints();
+    return std::binary_search(codepoints.begin(), codepoints.end(), codepoint);
+}
+
 struct FontAtlas::Impl {
     stbtt_fontinfo info{};
     float scale = 1.0f;

@@ -12,6 +12,9 @@ namespace cellsim::render {
 
 enum class FontFace { Regular, Bold };
 
+// True when the atlases hold this codepoint (anything else is drawn as '?').
+bool atlasHasCodepoint(int codepoint);
+
 // A glyph's screen rectangle (image pixels, y down) and its atlas texture coordinates.
 struct GlyphQuad {
     float x0, y0, x1, y1;

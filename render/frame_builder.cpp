@@ -11,7 +11,7 @@ DrawList buildDrawList(const Snapshot& snapshot, const RenderOptions& options, F
     const FrameLayout layout = computeFrameLayout(options);
     const ViewTransform view = computeViewTransform(snapshot, options);
     const std::vector<double> values = fieldValues(snapshot, options.field);
-    const ColourScale scale = resolveColourScale(values, options);
+    const ColourScale scale = resolveColourScale(values, options, colourCentre(snapshot, options.field));
 
     DrawList list;
     list.background = options.style.background;

@@ -12,7 +12,10 @@ FrameLayout computeFrameLayout(const RenderOptions& options) {
     FrameLayout layout;
     // 1/30 of the height reads from the back of a classroom (about 34 px at 1024 px); the width
     // bound keeps very wide-and-low windows from overflowing the header line.
-    layout.font_px = std::max(10, static_cast<int>(std::lround(std::min(height, width) / 30.0f)));
+    const float scale = std::clamp(options.text_scale, 0.25f, 4.0f);
+    layout.font_px = std::max(10, static_cast<int>(std::lround(scale * std::min(height, width) / 30.0f)));
+    // The colour-bar column (5.4 font sizes) may take at most a third of the width, however large the text.
+    layout.font_px = std::min(layout.font_px, std::max(10, static_cast<int>(width / (3.0f * 5.4f))));
     layout.title_font_px = static_cast<int>(std::lround(layout.font_px * 1.1f));
     layout.small_font_px = std::max(9, static_cast<int>(std::lround(layout.font_px * 0.85f)));
     layout.margin_px = std::round(layout.font_px * 0.5f);

@@ -1,6 +1,5 @@
 #pragma once
-// PNG export. Encoding (stb_image_write) costs far more than drawing (~10x at 1024²), so
-// PngWriterQueue moves it off the simulation thread.
+// PNG export. Encoding costs more than drawing, so PngWriterQueue moves it off the simulation thread.
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -13,9 +12,14 @@
 
 namespace cellsim::render {
 
-// Encodes top-down RGBA rows (width * height * 4 bytes) as a PNG in memory.
-// Throws std::invalid_argument on a size mismatch, std::runtime_error if encoding fails.
-std::vector<std::uint8_t> encodePng(int width_px, int height_px, const std::vector<std::uint8_t>& rgba);
+// Libpng: an opaque RGB PNG, "up" filter, zlib level 3 (what every frame uses). Stb: stb_image_write's RGBA
+// encoder, kept to compare against (render_bench).
+enum class PngEncoder { Libpng, Stb };
+
+// Encodes top-down RGBA rows (width * height * 4 bytes) as a PNG in memory (libpng drops the alpha byte:
+// frames are opaque). Throws std::invalid_argument on a size mismatch, std::runtime_error if encoding fails.
+std::vector<std::uint8_t> encodePng(int width_px, int height_px, const std::vector<std::uint8_t>& rgba,
+                                    PngEncoder encoder = PngEncoder::Libpng);
 
 // Writes the PNG to "<path>.tmp-<pid>-<n>" in the same directory, then renames it over path,
 // so a reader (a movie encoder, a file watcher) never sees a half-written file.

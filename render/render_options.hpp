@@ -57,6 +57,10 @@ struct RenderOptions {
 
     std::string panel_label;       // e.g. "(a)": drawn bold before the scene name (show_labels)
 
+    // Every text drawn into the picture (header, colour bar, scale bar, overlays) and the columns that hold it,
+    // times this: the window's large-font mode and `render --text-scale` for a projector (1 = 1/30 of the height).
+    float text_scale = 1.0f;
+
     FrameStyle style;
 };
 

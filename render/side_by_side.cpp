@@ -20,11 +20,10 @@ RenderOptions sharedPanelOptions(const Snapshot& a, const Snapshot& b, RenderOpt
         options.half_extent_m = std::max(fit(a), fit(b));
     }
     if (options.range.automatic) {
-        std::vector<double> values = fieldValues(a, options.field);
-        const std::vector<double> more = fieldValues(b, options.field);
-        values.insert(values.end(), more.begin(), more.end());
-        const ColourScale scale = resolveColourScale(values, options);
-        options.range = {false, scale.min_si, scale.max_si};
+        // The union of the two panels' own automatic ranges: each centred on its own turgor for pressure.
+        const ColourScale sa = resolveColourScale(fieldValues(a, options.field), options, colourCentre(a, options.field));
+        const ColourScale sb = resolveColourScale(fieldValues(b, options.field), options, colourCentre(b, options.field));
+        options.range = {false, std::min(sa.min_si, sb.min_si), std::max(sa.max_si, sb.max_si)};
     }
     return options;
 }

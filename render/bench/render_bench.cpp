@@ -2,18 +2,22 @@
 // Prints, for a 500-particle snapshot, the median over repeated frames of
 //   draw   = draw-list build + GL submission + glFinish
 //   read   = multisample resolve + glReadPixels + row flip
-//   encode = stb PNG encoding of the frame (what PngWriterQueue moves off the simulation thread)
+//   encode = PNG encoding of the frame with stb and with libpng (what PngWriterQueue moves off the simulation
+//            thread), alternated, and the H.264 encoding cost per frame (VideoWriter)
 // at 1024² and 2048². Usage: render_bench [frames_per_size=15]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "engine/snapshot.hpp"
 #include "render/headless_renderer.hpp"
 #include "render/png_writer.hpp"
+#include "render/video_writer.hpp"
 
 namespace {
 
@@ -73,13 +77,31 @@ void benchmark(cellsim::render::HeadlessRenderer& renderer, const cellsim::Snaps
         std::printf("  %4dx%-4d %dx MSAA  frame %6.1f ms  (draw+glFinish %5.1f ms, readback %5.1f ms)", size, size,
                     renderer.msaaSamples(), median(total), median(draw), median(read));
         if (encode_png) {
+            // The two PNG encoders alternated frame by frame, so a drift of the machine's speed hits both.
+            std::vector<double> stb, fast, video;
+            std::size_t stb_bytes = 0, fast_bytes = 0;
             for (int i = 0; i < std::max(3, frames / 3); ++i) {
-                const auto start = std::chrono::steady_clock::now();
-                const std::vector<std::uint8_t> png = cellsim::render::encodePng(size, size, rgba);
-                encode.push_back(
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                for (auto encoder : {cellsim::render::PngEncoder::Stb, cellsim::render::PngEncoder::Libpng}) {
+                    const auto start = std::chrono::steady_clock::now();
+                    const std::vector<std::uint8_t> png = cellsim::render::encodePng(size, size, rgba, encoder);
+                    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+                    (encoder == cellsim::render::PngEncoder::Stb ? stb : fast).push_back(ms);
+                    (encoder == cellsim::render::PngEncoder::Stb ? stb_bytes : fast_bytes) = png.size();
+                }
             }
-            std::printf("   PNG encode %6.1f ms", median(encode));
+            // H.264: the cost per frame of a 2 s clip of this frame, encoder set up and flush included.
+            {
+                const std::string path = "/tmp/render_bench_" + std::to_string(size) + ".mp4";
+                const int n = 2 * 25;
+                const auto start = std::chrono::steady_clock::now();
+                cellsim::render::VideoWriter writer(path, cellsim::render::VideoSettings{size, size, 25, 20});
+                for (int i = 0; i < n; ++i) writer.addFrame(rgba);
+                writer.finish();
+                video.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / n);
+                std::remove(path.c_str());
+            }
+            std::printf("\n             PNG encode: stb %6.1f ms (%zu kB), libpng %6.1f ms (%zu kB); H.264 %5.1f ms/frame",
+                        median(stb), stb_bytes / 1024, median(fast), fast_bytes / 1024, median(video));
         }
         std::printf("\n");
     }

@@ -11,6 +11,7 @@ add_executable(render_tests
   test_png_writer.cpp
   test_render_helpers.cpp
   test_render_pixels.cpp
-  test_side_by_side.cpp)
+  test_side_by_side.cpp
+  test_video_writer.cpp)
 target_link_libraries(render_tests PRIVATE cellsim_render doctest::doctest PkgConfig::STB)
 doctest_discover_tests(render_tests)

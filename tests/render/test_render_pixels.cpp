@@ -10,8 +10,10 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include "render/colour_map.hpp"
+#include "render/colour_scale.hpp"
 #include "render/frame_layout.hpp"
 #include "render/headless_renderer.hpp"
 #include "render/view_transform.hpp"
@@ -147,11 +149,13 @@ TEST_CASE("viridis ends are matplotlib's published values") {
 }
 
 TEST_CASE("an automatic colour range maps the lowest particle to the bottom of the map and the highest to the top") {
+    // Density: the 2nd to 98th percentile of three values is their min..max.
     Snapshot s = ringSnapshot();
-    addParticle(s, -20e-6, 0.0, 2.0e5);
-    addParticle(s, 0.0, 0.0, 3.0e5);
-    addParticle(s, 20e-6, 0.0, 6.0e5);
-    const RenderOptions options = squareOptions();  // range.automatic by default
+    addParticle(s, -20e-6, 0.0, 0.0, 990.0);
+    addParticle(s, 0.0, 0.0, 0.0, 1000.0);
+    addParticle(s, 20e-6, 0.0, 0.0, 1060.0);
+    RenderOptions options = squareOptions();  // range.automatic by default
+    options.field = Field::Density;
     const RgbaImage image = renderer().render(s, options);
     const ViewTransform view = computeViewTransform(s, options);
     auto at = [&](int i) {
@@ -160,8 +164,45 @@ TEST_CASE("an automatic colour range maps the lowest particle to the bottom of t
     };
     // Tolerance 1: float -> 8-bit rounding, as above.
     CHECK(maxChannelDifference(at(0), toRgb8(colourMap(ColourMapKind::Viridis, 0.0))) <= 1);
-    CHECK(maxChannelDifference(at(1), toRgb8(colourMap(ColourMapKind::Viridis, 0.25))) <= 1);
+    CHECK(maxChannelDifference(at(1), toRgb8(colourMap(ColourMapKind::Viridis, 10.0 / 70.0))) <= 1);
     CHECK(maxChannelDifference(at(2), toRgb8(colourMap(ColourMapKind::Viridis, 1.0))) <= 1);
+}
+
+TEST_CASE("the automatic pressure range is centred on the turgor, twice the 75th percentile of the deviation each side") {
+    // Turgor 300 kPa; particles at 200, 300, 600 kPa: deviations 100, 0, 300 kPa, their 75th percentile (index
+    // ceil(0.75 * 2) = 2 of the sorted three) 300 kPa, so the range is 300 -+ 600 kPa = -300 ... 900 kPa and
+    // the particles sit at t = 500/1200, 600/1200, 900/1200.
+    Snapshot s = ringSnapshot();
+    s.turgor_Pa = 3e5;
+    addParticle(s, -20e-6, 0.0, 2.0e5);
+    addParticle(s, 0.0, 0.0, 3.0e5);
+    addParticle(s, 20e-6, 0.0, 6.0e5);
+    const RenderOptions options = squareOptions();
+    const RgbaImage image = renderer().render(s, options);
+    const ViewTransform view = computeViewTransform(s, options);
+    auto at = [&](int i) {
+        const PixelPoint p = view.toPixel(s.fluid_x_m[i], s.fluid_y_m[i]);
+        return pixelAt(image, static_cast<int>(p.x_px), static_cast<int>(p.y_px));
+    };
+    CHECK(maxChannelDifference(at(0), toRgb8(colourMap(ColourMapKind::Viridis, 500.0 / 1200.0))) <= 1);
+    CHECK(maxChannelDifference(at(1), toRgb8(colourMap(ColourMapKind::Viridis, 0.5))) <= 1);
+    CHECK(maxChannelDifference(at(2), toRgb8(colourMap(ColourMapKind::Viridis, 900.0 / 1200.0))) <= 1);
+}
+
+TEST_CASE("the turgor-centred range keeps a wall layer from washing out the interior") {
+    // 400 interior particles spread +-5 kPa about a 300 kPa turgor, 80 rim particles (a sixth, as next to a
+    // wall) from 0 to 900 kPa: the range stays within the interior's spread, not 0 ... 900 kPa.
+    std::vector<double> values;
+    for (int i = 0; i < 400; ++i) values.push_back(3e5 + 5e3 * std::sin(0.37 * i));
+    for (int i = 0; i < 80; ++i) values.push_back(9e5 * i / 79.0);
+    RenderOptions options;
+    const ColourScale centred = resolveColourScale(values, options, 3e5);
+    const ColourScale percentile = resolveColourScale(values, options);
+    MESSAGE("centred " << centred.min_si << " ... " << centred.max_si << " Pa; 2-98 percentile " << percentile.min_si
+                       << " ... " << percentile.max_si << " Pa");
+    CHECK(centred.min_si == doctest::Approx(3e5 - (centred.max_si - 3e5)));
+    CHECK(centred.max_si - centred.min_si < 0.1 * (percentile.max_si - percentile.min_si));
+    CHECK(centred.max_si - 3e5 >= 5e3);  // the interior's spread itself stays inside the bar
 }
 
 TEST_CASE("no vertical flip: a particle at +y appears in the upper half of the image") {
@@ -400,4 +441,75 @@ TEST_CASE("a scene name too long for the header is cut, leaving the right margin
     }
     CHECK(ink_in_margin == 0);
     CHECK(ink_in_title > 1000);  // the title was drawn
+}
+
+namespace {
+
+// Rows of [x0, x1) x [y0, y1) that hold ink (the style's black text): the first and last such row.
+std::pair<int, int> inkRows(const RgbaImage& image, int x0, int x1, int y0, int y1, bool first_run_only = false) {
+    int top = -1, bottom = -1;
+    for (int y = y0; y < y1; ++y) {
+        bool ink = false;
+        for (int x = x0; x < x1 && !ink; ++x) {
+            const Rgb8 p = pixelAt(image, x, y);
+            ink = p.r < 90 && p.g < 90 && p.b < 90;
+        }
+        if (ink) {
+            if (top < 0) top = y;
+            bottom = y;
+        } else if (first_run_only && top >= 0) {
+            break;
+        }
+    }
+    return {top, bottom};
+}
+
+}  // namespace
+
+TEST_CASE("projector text: header, colour bar and scale bar text grow with text_scale") {
+    Snapshot s = ringSnapshot(75e-6, 100);
+    s.scene_name = "fresh_cell";
+    s.time_s = 12.5e-6;
+    s.turgor_Pa = 3e5;
+    for (int i = 0; i < 20; ++i) addParticle(s, 1e-6 * (i - 10), 0.0, 2.9e5 + 1e3 * i);
+    struct Heights {
+        int header, colour_label, scale_label;
+    };
+    const auto measure = [&](float scale) {
+        RenderOptions options = squareOptions(1024);
+        options.text_scale = scale;
+        options.half_extent_m = 300e-6;  // the ring small in the middle, clear of the scale bar's corner
+        const RgbaImage image = renderer().render(s, options);
+        const FrameLayout layout = computeFrameLayout(options);
+        Heights h{};
+        // Header: its title line (the scene name, bold). The readout line below drops to the small size when it
+        // would run off a narrow frame, so it is not proportional.
+        const auto header = inkRows(image, 0, static_cast<int>(layout.header.width), 0, static_cast<int>(layout.header.height), true);
+        h.header = header.second - header.first + 1;
+        // Colour bar: its first text line ("pressure").
+        const auto bar = inkRows(image, static_cast<int>(layout.colour_bar.x), static_cast<int>(layout.colour_bar.right()),
+                                 static_cast<int>(layout.colour_bar.y), static_cast<int>(layout.colour_bar.bottom()), true);
+        h.colour_label = bar.second - bar.first + 1;
+        // Scale bar: bottom left of the plot, the label above the bar (first ink run from the top of that box).
+        const int box_top = static_cast<int>(layout.plot.bottom() - 8.0f * layout.font_px);
+        const auto label = inkRows(image, static_cast<int>(layout.plot.x), static_cast<int>(layout.plot.x + 0.3f * layout.plot.width),
+                                   std::max(box_top, static_cast<int>(layout.plot.y)), static_cast<int>(layout.plot.bottom()), true);
+        h.scale_label = label.second - label.first + 1;
+        MESSAGE("text_scale " << scale << ": font " << layout.font_px << " px; ink heights header " << h.header
+                              << " px, colour-bar label " << h.colour_label << " px, scale-bar label " << h.scale_label << " px");
+        return h;
+    };
+    const Heights one = measure(1.0f);
+    REQUIRE(one.header > 15);
+    REQUIRE(one.colour_label > 10);
+    REQUIRE(one.scale_label > 10);
+    // 1.44: the window's large-font mode. Above ~1.85 the colour-bar column (5.4 font sizes) would pass a
+    // third of a 1024 px frame and the font stops growing (frame_layout.cpp).
+    for (float scale : {1.44f, 1.8f}) {
+        const Heights h = measure(scale);
+        // Fonts are rasterised at whole pixel sizes and glyphs placed on whole pixels: allow 3 px either way.
+        CHECK(h.header == doctest::Approx(scale * one.header).epsilon(3.0 / (scale * one.header)));
+        CHECK(h.colour_label == doctest::Approx(scale * one.colour_label).epsilon(3.0 / (scale * one.colour_label)));
+        CHECK(h.scale_label == doctest::Approx(scale * one.scale_label).epsilon(3.0 / (scale * one.scale_label)));
+    }
 }

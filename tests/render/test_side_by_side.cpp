@@ -99,13 +99,17 @@ TEST_CASE("renderSideBySide: output size, both halves drawn, and the same scale 
 }
 
 TEST_CASE("sharedPanelOptions: one colour range covering both snapshots") {
+    // Each panel's own range, centred on its turgor: (a) 150 kPa -+ 2 x 50 kPa = 50 ... 250 kPa; (b) one
+    // particle at its turgor, 500 kPa, widened by 1 % to 495 ... 505 kPa. The shared range is their union.
     Snapshot a = ringSnapshot(), b = ringSnapshot();
+    a.turgor_Pa = 1.5e5;
+    b.turgor_Pa = 5e5;
     addParticle(a, 0.0, 0.0, 1e5);
     addParticle(a, 1e-5, 0.0, 2e5);
     addParticle(b, 0.0, 0.0, 5e5);
     const RenderOptions shared = sharedPanelOptions(a, b, RenderOptions{});
     CHECK_FALSE(shared.range.automatic);
-    CHECK(shared.range.min == 1e5);
-    CHECK(shared.range.max == 5e5);
+    CHECK(shared.range.min == doctest::Approx(5e4));
+    CHECK(shared.range.max == doctest::Approx(5.05e5));
     CHECK(shared.half_extent_m > 0.0);
 }
