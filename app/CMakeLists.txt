@@ -1,5 +1,5 @@
 # The thin command-line front end. With CELLSIM_WITH_GL=OFF it still offers the headless physics commands.
-set(CELLSIM_APP_SOURCES main.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp scene_paths.cpp progress.cpp)
+set(CELLSIM_APP_SOURCES main.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp cmd_bench_rim.cpp scene_paths.cpp progress.cpp)
 if(CELLSIM_WITH_GL)
   list(APPEND CELLSIM_APP_SOURCES cmd_render.cpp frame_export.cpp main_job.cpp)
 endif()

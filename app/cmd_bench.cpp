@@ -155,6 +155,8 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     CLI::App* bench = app.add_subcommand("bench", "benchmarks: throughput (cost of a step), accuracy (against cost)");
     bench->require_subcommand(1);
     const std::function<int()> accuracy = addBenchAccuracyCommand(*bench);
+    CLI::App* rim_command = nullptr;
+    const std::function<int()> rim = addBenchRimCommand(*bench, rim_command);
     auto quick = std::make_shared<bool>(false);
     auto repeat = std::make_shared<int>(1);
     auto out = std::make_shared<std::string>();
@@ -164,7 +166,8 @@ std::function<int()> addBenchCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(1, 100));
     tp->add_option("--out", *out, "output directory (throughput.csv)")->required();
-    return [tp, quick, repeat, out, accuracy]() -> int {
+    return [tp, quick, repeat, out, accuracy, rim, rim_command]() -> int {
+        if (rim_command->parsed()) return rim();
         if (!tp->parsed()) return accuracy();
         try {
             return throughput(*quick, *repeat, *out);

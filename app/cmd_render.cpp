@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -20,6 +21,7 @@
 #include "render/headless_renderer.hpp"
 #include "render/png_writer.hpp"
 #include "render/side_by_side.hpp"
+#include "render/view_transform.hpp"
 
 namespace cellsim::app {
 
@@ -28,79 +30,184 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderArgs {
-    std::string scene, out, size = "1024x1024", field = "pressure", preset;
-    double until_s = -1, every_s = 1e-6, vtk_every_s = 0;
+    std::string scene, out, size = "1024x1024", field = "pressure", preset, video;
+    std::vector<std::string> compare;  // two scene specs: NAME[:table.key=value,...]
+    double until_s = -1, every_s = 1e-6, vtk_every_s = 0, text_scale = 1.0;
+    int fps = 25;
     bool steady = false;
     std::vector<std::string> params;
 };
 
-int renderScene(const RenderArgs& a) {
-    Scene scene = loadScene(resolveScene(a.scene));
+// "fresh_cell:osmotic_transport.permeability_m_Pa_s=1e-6,osmotic_transport.osmotic_potential_Pa=-2e5": the scene
+// and its overrides (a compare panel); the label is the text after the colon, or the scene name.
+struct SceneSpec {
+    std::string scene, label;
+    std::vector<std::string> overrides;
+};
+
+SceneSpec parseSceneSpec(const std::string& text) {
+    SceneSpec s;
+    const auto colon = text.find(':');
+    s.scene = text.substr(0, colon);
+    if (colon != std::string::npos) {
+        std::stringstream rest(text.substr(colon + 1));
+        std::string item;
+        while (std::getline(rest, item, ','))
+            if (!item.empty()) s.overrides.push_back(item);
+        s.label = text.substr(colon + 1);
+    }
+    if (s.scene.empty()) throw InputError("--compare " + text + ": expected SCENE or SCENE:table.key=value,...");
+    return s;
+}
+
+Scene sceneFor(const std::string& name, const std::vector<std::string>& overrides, const RenderArgs& a) {
+    Scene scene = loadScene(resolveScene(name));
     if (!a.preset.empty()) applyPreset(scene, a.preset);
     for (const auto& p : a.params) applyOverride(scene, p);
-    if (!scene.preset.empty())
-        std::fprintf(stderr, "preset %s: %s\n", scene.preset.c_str(), presetExpectation(requirePreset(scene.preset)).c_str());
+    for (const auto& p : overrides) applyOverride(scene, p);
+    return scene;
+}
+
+// Short panel label: the overrides without their table names ("permeability_m_Pa_s=1e-6"), or the scene name.
+std::string panelLabel(const SceneSpec& s, const Scene& scene) {
+    if (s.overrides.empty()) return scene.name;
+    std::string label;
+    for (const std::string& o : s.overrides) label += (label.empty() ? "" : ", ") + o.substr(o.find('.') + 1);
+    return label;
+}
+
+int renderScene(const RenderArgs& a) {
+    const bool compare = !a.compare.empty();
+    std::vector<SceneSpec> specs;
+    if (compare) {
+        if (a.compare.size() != 2) throw InputError("--compare: expected two scenes, A B");
+        specs = {parseSceneSpec(a.compare[0]), parseSceneSpec(a.compare[1])};
+    } else {
+        specs = {SceneSpec{a.scene, "", {}}};
+    }
+    std::vector<std::unique_ptr<Runner>> runners;
+    std::vector<std::string> labels;
+    for (const SceneSpec& spec : specs) {
+        Scene scene = sceneFor(spec.scene, spec.overrides, a);
+        if (!scene.preset.empty())
+            std::fprintf(stderr, "preset %s: %s\n", scene.preset.c_str(), presetExpectation(requirePreset(scene.preset)).c_str());
+        labels.push_back(panelLabel(spec, scene));
+        runners.push_back(std::make_unique<Runner>(std::move(scene)));
+    }
     render::RenderOptions options;
     parseSize(a.size, options.width_px, options.height_px);
     options.field = fieldFromName(a.field);
-    Runner runner(std::move(scene));
-    std::error_code ec;
-    fs::create_directories(a.out, ec);
-    if (ec || !fs::is_directory(a.out)) throw InputError("--out " + a.out + ": cannot create directory");
+    options.text_scale = static_cast<float>(a.text_scale);
+    const bool pngs = !a.out.empty();
+    if (!pngs && a.video.empty()) throw InputError("give --out DIR (PNG frames) or --video FILE.mp4, or both");
+    if (!a.video.empty() && fs::path(a.video).extension() != ".mp4")
+        throw InputError("--video " + a.video + ": expected a file name ending in .mp4 (H.264 in MP4)");
     const fs::path out(a.out);
+    if (pngs) {
+        std::error_code ec;
+        fs::create_directories(a.out, ec);
+        if (ec || !fs::is_directory(a.out)) throw InputError("--out " + a.out + ": cannot create directory");
+    }
+    if (!a.video.empty()) {
+        const fs::path parent = fs::absolute(a.video).parent_path();
+        std::error_code ec;
+        fs::create_directories(parent, ec);
+        if (ec || !fs::is_directory(parent)) throw InputError("--video " + a.video + ": cannot create its folder");
+    }
+    // A video (and a comparison) keeps one scale for every frame, so the class sees the cell change size:
+    // the largest fit of the first frames, with room for the fresh cell's inflation (hoop strain ~1 %).
+    if (!a.video.empty() || compare) {
+        double half = 0;
+        for (const auto& r : runners) {
+            const Snapshot s = r->snapshot();
+            half = std::max(half, render::fitHalfExtent_m(s, render::wallCentroid(s)));
+        }
+        options.half_extent_m = 1.05 * half;
+    }
 
-    FrameExporter exporter(options);
+    FrameExporter exporter(options, 4, a.video, a.fps);
     std::unique_ptr<VtkSeries> vtk;
-    if (a.vtk_every_s > 0) vtk = std::make_unique<VtkSeries>(a.out, "cellsim");
+    if (a.vtk_every_s > 0 && pngs && !compare) vtk = std::make_unique<VtkSeries>(a.out, "cellsim");
     std::ostringstream manifest;
     manifest.precision(17);
-    manifest << "file,t_s,turgor_Pa,X_over_X0\n";
+    manifest << (compare ? "file,t_s,turgor_a_Pa,X_over_X0_a,turgor_b_Pa,X_over_X0_b\n" : "file,t_s,turgor_Pa,X_over_X0\n");
     int frame = 0;
     double next_vtk = 0;
     auto emit = [&]() {
-        const Snapshot s = runner.snapshot();
+        const Snapshot s = runners[0]->snapshot();
         char name[32];
         std::snprintf(name, sizeof name, "frame_%06d.png", frame++);
-        manifest << name << ',' << s.time_s << ',' << s.turgor_Pa << ',' << s.moisture_ratio << '\n';
-        exporter.enqueue(s, out / name);
+        manifest << (pngs ? std::string(name) : a.video + "#" + std::to_string(frame - 1)) << ',' << s.time_s << ','
+                 << s.turgor_Pa << ',' << s.moisture_ratio;
+        if (compare) {
+            const Snapshot b = runners[1]->snapshot();
+            manifest << ',' << b.turgor_Pa << ',' << b.moisture_ratio << '\n';
+            exporter.enqueuePair(s, b, "(a) " + labels[0], "(b) " + labels[1], pngs ? out / name : fs::path());
+        } else {
+            manifest << '\n';
+            exporter.enqueue(s, pngs ? out / name : fs::path());
+        }
         if (vtk && s.time_s >= next_vtk * (1 - 1e-9)) {
             vtk->write(s);
             next_vtk += a.vtk_every_s;
         }
     };
     const auto start = std::chrono::steady_clock::now();
-    Progress progress("cellsim render " + runner.sim().scene().name);
+    Progress progress("cellsim render " + (compare ? labels[0] + " | " + labels[1] : runners[0]->sim().scene().name));
     emit();
     double next_frame = a.every_s;
-    while (true) {
-        // Run to the next frame time (or the end), measuring and checking health on the way.
-        const RunTarget to_frame{a.until_s >= 0 ? std::min(next_frame, a.until_s) : next_frame, a.steady};
-        while (runner.advance(to_frame)) {
-        }
-        if (!runner.healthy()) break;
+    const auto healthy = [&] {
+        for (const auto& r : runners)
+            if (!r->healthy()) return false;
+        return true;
+    };
+    const auto ended = [&] {
         const RunTarget end{a.until_s, a.steady};
-        if (to_frame.reached(runner.sim(), runner.protocol()) && runner.sim().world().time_s >= next_frame - 0.5 * runner.sim().world().dt_s) {
+        for (const auto& r : runners)
+            if (!end.reached(r->sim(), r->protocol())) return false;
+        return true;
+    };
+    while (true) {
+        // Each run to the next frame time (or the end), measuring and checking health on the way; in compare
+        // mode both reach the same simulated time before the frame is drawn.
+        const RunTarget to_frame{a.until_s >= 0 ? std::min(next_frame, a.until_s) : next_frame, a.steady};
+        for (auto& r : runners)
+            while (r->advance(to_frame)) {
+            }
+        if (!healthy()) break;
+        bool at_frame = true;
+        for (const auto& r : runners)
+            at_frame = at_frame && to_frame.reached(r->sim(), r->protocol()) &&
+                       r->sim().world().time_s >= next_frame - 0.5 * r->sim().world().dt_s;
+        if (at_frame) {
             emit();
             next_frame += a.every_s;
         }
-        if (end.reached(runner.sim(), runner.protocol())) break;
+        if (ended()) break;
+        const double t = runners[0]->sim().world().time_s;
         std::ostringstream d;
         d.precision(4);
-        d << "t " << runner.sim().world().time_s * 1e6 << " us  " << frame << " frames";
-        progress.update(a.until_s > 0 ? runner.sim().world().time_s / a.until_s : -1, d.str());
+        d << "t " << t * 1e6 << " us  " << frame << " frames, " << exporter.framesDone() << " written";
+        if (!a.video.empty()) d << " to " << a.video;
+        progress.update(a.until_s > 0 ? t / a.until_s : -1, d.str());
     }
     progress.finish();
-    exporter.flush();
-    writeFileAtomic((out / "manifest.csv").string(), manifest.str());
+    exporter.finish();
+    if (pngs) writeFileAtomic((out / "manifest.csv").string(), manifest.str());
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "%d frames (%dx%d, %s) in %.2f s wall: %.1f frames/s\n", frame, options.width_px,
-                 options.height_px, a.field.c_str(), wall, frame / wall);
-    std::printf("wrote %d frames %s/frame_*.png\nwrote %s\n", frame, a.out.c_str(), (out / "manifest.csv").c_str());
+    std::fprintf(stderr, "%d frames (%dx%d%s, %s) in %.2f s wall: %.1f frames/s\n", frame, options.width_px,
+                 options.height_px, compare ? " per panel" : "", a.field.c_str(), wall, frame / wall);
+    if (pngs) std::printf("wrote %d frames %s/frame_*.png\nwrote %s\n", frame, a.out.c_str(), (out / "manifest.csv").c_str());
+    if (!a.video.empty())
+        std::printf("wrote %s (%d frames, %s, %d frames/s: %.2f s)\n", a.video.c_str(), frame,
+                    exporter.videoCodec().c_str(), a.fps, frame / static_cast<double>(a.fps));
     if (vtk) std::printf("wrote %s\n", vtk->collection().path().c_str());
-    if (!runner.healthy()) {
-        std::fprintf(stderr, "cellsim render: stopped, %s\n", runner.failure().message.c_str());
-        return 3;
-    }
+    for (std::size_t i = 0; i < runners.size(); ++i)
+        if (!runners[i]->healthy()) {
+            std::fprintf(stderr, "cellsim render: stopped, %s%s\n", compare ? (labels[i] + ": ").c_str() : "",
+                         runners[i]->failure().message.c_str());
+            return 3;
+        }
     return 0;
 }
 
@@ -172,7 +279,12 @@ int guarded(const char* command, F&& f) {
 std::function<int()> addRenderCommand(CLI::App& app) {
     auto a = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "run a scene headless and write PNG frames scheduled by simulated time");
-    cmd->add_option("--scene", a->scene, "scene file or name")->required();
+    auto* scene = cmd->add_option("--scene", a->scene, "scene file or name");
+    auto* compare = cmd->add_option("--compare", a->compare,
+                                    "two runs side by side at one scale and one simulated time: A B, each SCENE or "
+                                    "SCENE:table.key=value,... (e.g. fresh_cell:osmotic_transport.permeability_m_Pa_s=1e-6)")
+                        ->expected(2);
+    scene->excludes(compare);
     auto* until = cmd->add_option("--until", a->until_s, "stop at this simulated time [s]")->check(CLI::PositiveNumber);
     auto* steady = cmd->add_flag("--steady", a->steady, "run the whole protocol");
     until->excludes(steady);
@@ -181,11 +293,22 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--field", a->field, "particle colour: pressure, density, speed, mass")->capture_default_str();
     cmd->add_option("--preset", a->preset, "accuracy preset: classroom, balanced or publication (docs/accuracy.md)");
     cmd->add_option("--param", a->params, "override a parameter: table.key=value (repeatable)");
+    cmd->add_option("--text-scale", a->text_scale,
+                    "every text in the picture times this, for a projector (1: 1/30 of the frame height; the "
+                    "window's large-font mode is 1.44)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.25, 4.0));
     cmd->add_option("--vtk-every", a->vtk_every_s, "also write VTK files (ParaView) this often [s]")->check(CLI::PositiveNumber);
-    cmd->add_option("--out", a->out, "output directory (frame_000000.png ..., manifest.csv)")->required();
+    cmd->add_option("--out", a->out, "output directory (frame_000000.png ..., manifest.csv)");
+    cmd->add_option("--video", a->video, "also (or instead of --out) write the frames as an H.264 MP4 video");
+    cmd->add_option("--fps", a->fps, "video playback rate [frames/s]")->capture_default_str()->check(CLI::Range(1, 120));
     return [a]() -> int {
         if (a->until_s < 0 && !a->steady) {
             std::cerr << "cellsim render: give --until SECONDS or --steady\n";
+            return 2;
+        }
+        if (a->scene.empty() && a->compare.empty()) {
+            std::cerr << "cellsim render: give --scene NAME, or --compare A B\n";
             return 2;
         }
         return guarded("render", [&] { return renderScene(*a); });

@@ -12,7 +12,8 @@ std::function<int()> addEffectsCommand(CLI::App& app);
 std::function<int()> addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 std::function<int()> addSweepStateCommand(CLI::App& app);  // cmd_sweep.cpp
 std::function<int()> addBenchCommand(CLI::App& app);       // cmd_bench.cpp
-std::function<int()> addBenchAccuracyCommand(CLI::App& bench);  // cmd_bench_accuracy.cpp (a `bench` subcommand)
+std::function<int()> addBenchAccuracyCommand(CLI::App& bench);
+std::function<int()> addBenchRimCommand(CLI::App& bench, CLI::App*& command);  // cmd_bench_rim.cpp  // cmd_bench_accuracy.cpp (a `bench` subcommand)
 #ifdef CELLSIM_HAVE_RENDER
 // `cellsim` with no arguments and no display (main_job.cpp): the default scene to ./cellsim-out/.
 int runMainJob(const std::string& scene_name, const std::string& out_dir);

@@ -1,28 +1,74 @@
 #include "app/frame_export.hpp"
 
+#include <memory>
+#include <stdexcept>
+
 #include "engine/input_error.hpp"
 #include "render/headless_renderer.hpp"
 #include "render/png_writer.hpp"
+#include "render/side_by_side.hpp"
 
 namespace cellsim::app {
 
-FrameExporter::FrameExporter(render::RenderOptions options, std::size_t max_pending)
-    : options_(std::move(options)), max_pending_(max_pending), thread_([this] { run(); }) {}
+FrameExporter::FrameExporter(render::RenderOptions options, std::size_t max_pending, std::filesystem::path video, int fps)
+    : options_(std::move(options)), max_pending_(max_pending), video_(std::move(video)), fps_(fps),
+      thread_([this] { run(); }) {}
 
 FrameExporter::~FrameExporter() {
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        stop_ = true;
+    try {
+        finish();
+    } catch (...) {  // a destructor cannot report: call finish() to see errors
     }
-    changed_.notify_all();
-    thread_.join();
+}
+
+void FrameExporter::finish() {
+    if (thread_.joinable()) {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+        }
+        changed_.notify_all();
+        thread_.join();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_.empty()) throw std::runtime_error(error_);
 }
 
 void FrameExporter::enqueue(Snapshot snapshot, std::filesystem::path png) {
+    Job job;
+    job.snapshot = std::move(snapshot);
+    job.png = std::move(png);
+    push(std::move(job));
+}
+
+void FrameExporter::enqueuePair(Snapshot a, Snapshot b, std::string label_a, std::string label_b,
+                                std::filesystem::path png) {
+    Job job;
+    job.snapshot = std::move(a);
+    job.second = std::move(b);
+    job.pair = true;
+    job.label_a = std::move(label_a);
+    job.label_b = std::move(label_b);
+    job.png = std::move(png);
+    push(std::move(job));
+}
+
+void FrameExporter::push(Job job) {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [&] { return jobs_.size() < max_pending_ || !error_.empty(); });
-    jobs_.push_back({std::move(snapshot), std::move(png)});
+    if (!error_.empty()) throw std::runtime_error(error_);
+    jobs_.push_back(std::move(job));
     changed_.notify_all();
+}
+
+int FrameExporter::framesDone() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return done_;
+}
+
+std::string FrameExporter::videoCodec() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return codec_;
 }
 
 void FrameExporter::flush() {
@@ -35,6 +81,7 @@ void FrameExporter::run() {
     try {
         render::HeadlessRenderer renderer;
         render::PngWriterQueue writer;
+        std::unique_ptr<render::VideoWriterQueue> video;
         while (true) {
             Job job;
             {
@@ -46,7 +93,29 @@ void FrameExporter::run() {
                 busy_ = true;
             }
             changed_.notify_all();
-            writer.enqueue(job.png, options_.width_px, options_.height_px, renderer.renderRGBA(job.snapshot, options_));
+            render::RgbaImage image;
+            if (job.pair) {
+                image = render::renderSideBySide(renderer, job.snapshot, job.second, options_, job.label_a, job.label_b);
+            } else {
+                image = {options_.width_px, options_.height_px, renderer.renderRGBA(job.snapshot, options_)};
+            }
+            if (!video_.empty() && !video) {  // opened with the first frame: a side-by-side frame is wider
+                render::VideoSettings settings;
+                settings.width_px = image.width_px;
+                settings.height_px = image.height_px;
+                settings.frames_per_second = fps_;
+                video = std::make_unique<render::VideoWriterQueue>(video_, settings);
+                std::lock_guard<std::mutex> lock(mutex_);
+                codec_ = video->codecName();
+            }
+            if (video && !job.png.empty()) {
+                writer.enqueue(job.png, image.width_px, image.height_px, image.rgba);
+                video->add(std::move(image.rgba));
+            } else if (video) {
+                video->add(std::move(image.rgba));
+            } else {
+                writer.enqueue(job.png, image.width_px, image.height_px, std::move(image.rgba));
+            }
             bool idle = false;
             {
                 std::lock_guard<std::mutex> lock(mutex_);
@@ -57,10 +126,12 @@ void FrameExporter::run() {
             {
                 std::lock_guard<std::mutex> lock(mutex_);
                 busy_ = false;
+                ++done_;
             }
             changed_.notify_all();
         }
         writer.flush();
+        if (video) video->finish();
     } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mutex_);
         error_ = e.what();

@@ -30,7 +30,7 @@ if(CELLSIM_WITH_GL)
   add_subdirectory(render)
   # The picture commands end to end (needs the renderer in the binary).
   add_executable(cli_render_tests test_main.cpp test_cli_render.cpp)
-  target_link_libraries(cli_render_tests PRIVATE doctest::doctest)
+  target_link_libraries(cli_render_tests PRIVATE cellsim_render doctest::doctest)
   target_compile_definitions(cli_render_tests PRIVATE CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
   add_dependencies(cli_render_tests cellsim)
   doctest_discover_tests(cli_render_tests)

@@ -38,6 +38,7 @@ struct EngineFrame {
     std::vector<LiveParameter> live_parameters;
     std::string accuracy_preset;               // the accuracy preset the scene runs with, "" = its own settings
     std::string accuracy_choice;               // what the user chose ("" = each scene's own), even if it did not apply
+    std::string dried_recipe_missing;          // engine/dried_recipe.hpp: "" when the scene can hold a dried cell
 
     Snapshot snapshot;           // flagged_fluid/flagged_wall set when a health check failed
     Measurements measurements;   // the newest measurement

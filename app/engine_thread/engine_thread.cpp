@@ -5,6 +5,7 @@
 #include <exception>
 #include <type_traits>
 
+#include "engine/dried_recipe.hpp"
 #include "engine/health.hpp"
 #include "engine/input_error.hpp"
 #include "engine/presets.hpp"
@@ -94,17 +95,32 @@ bool EngineThread::chooseTarget(RunTarget& target) {
         step_goal_ = step + std::max<std::uint64_t>(1, speed_.steps_per_frame);
         has_goal_ = true;
     }
+    const double limit = time_limit_s_.load(std::memory_order_relaxed);
     if (has_goal_) {
         if (step >= step_goal_) {
             has_goal_ = false;
             return false;  // publish happened with the last advance; look again at commands
         }
         target.until_s = sim.world().time_s + static_cast<double>(step_goal_ - step) * dt;
+        if (running_ && std::isfinite(limit)) {  // steps per frame in compare mode: no further than the other cell
+            if (sim.world().time_s + 0.5 * dt > limit) {
+                queue_.wait(std::chrono::milliseconds(2));
+                return false;
+            }
+            target.until_s = std::min(target.until_s, limit);
+        }
         return true;
     }
     if (!running_) {
         queue_.wait(kIdleWait);
         return false;
+    }
+    if (std::isfinite(limit)) {
+        if (sim.world().time_s + 0.5 * dt > limit) {  // ahead of the other cell: wait for it
+            queue_.wait(std::chrono::milliseconds(2));
+            return false;
+        }
+        target.until_s = limit;
     }
     if (speed_.mode == Speed::Mode::RealTime) {
         const double factor = std::max(speed_.realtime_factor, 1e-15);
@@ -123,7 +139,7 @@ bool EngineThread::chooseTarget(RunTarget& target) {
             queue_.wait(std::chrono::microseconds(static_cast<long long>(wait_s * 1e6) + 1));
             return false;
         }
-        target.until_s = allowed_s;
+        target.until_s = target.until_s >= 0 ? std::min(target.until_s, allowed_s) : allowed_s;
     }
     return true;  // FlatOut: an empty target is one measurement interval
 }
@@ -311,6 +327,7 @@ void EngineThread::publish() {
         f.effects.clear();
         f.live_parameters.clear();
         f.accuracy_preset.clear();
+        f.dried_recipe_missing.clear();
         f.snapshot = Snapshot{};
         f.measurements = Measurements{};
         f.budget = StepBudget{};
@@ -340,6 +357,7 @@ void EngineThread::publish() {
     f.scene_description = scene.description;
     f.accuracy_preset = scene.preset;
     f.effects = scene.effects;
+    f.dried_recipe_missing = driedRecipeMissing(scene);
     f.live_parameters.clear();
     for (const std::string& effect : scene.effects) {
         const EffectInfo* info = findEffect(effect);

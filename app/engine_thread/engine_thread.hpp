@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -39,6 +40,12 @@ public:
     // UI side (any one thread).
     void push(Command command) { queue_.push(std::move(command)); }
     void frameShown();                       // one UI frame shown: StepsPerFrame runs its next batch
+    // Compare mode: never step past this simulated time [s] (infinity: no limit). The window sets both
+    // engines' limit just ahead of the slower one, so the two cells are shown at the same simulated time.
+    void setTimeLimit(double time_s) {
+        time_limit_s_.store(time_s, std::memory_order_relaxed);
+        queue_.notify();
+    }
     bool refresh() { return frames_.refresh(); }        // take the newest frame; true if it is new
     const EngineFrame& frame() const { return frames_.front(); }  // valid until the next refresh()
 
@@ -62,6 +69,7 @@ private:
     TripleBuffer<EngineFrame> frames_;
     std::atomic<bool> stop_{false};
     std::atomic<std::uint64_t> frames_shown_{0};
+    std::atomic<double> time_limit_s_{std::numeric_limits<double>::infinity()};
 
     std::string scene_path_;
     std::string accuracy_preset_;            // the user's accuracy preset for every load, "" = the file's own

@@ -20,6 +20,7 @@ add_library(cellsim_gui STATIC
   reference_curves.cpp
   scene_catalog.cpp
   shortcuts.cpp
+  ui_probe.cpp
   status_strip.cpp
   view_target.cpp
   water_potential.cpp

@@ -11,6 +11,7 @@
 #include "app/gui/accuracy_picker.hpp"
 #include "app/gui/gui_style.hpp"
 #include "app/gui/param_slider.hpp"
+#include "app/gui/ui_probe.hpp"
 #include "app/gui/water_potential.hpp"
 
 namespace cellsim::app::gui {
@@ -81,12 +82,15 @@ void scenePicker(const EngineFrame& f, GuiActions& actions) {
 void runButtons(const EngineFrame& f, GuiActions& actions) {
     const float width = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
     if (ImGui::Button(f.running ? "Pause  (Space)" : "Play  (Space)", ImVec2(width, 0))) actions.togglePlay(f);
+    actions.ui().item_rects["button.play"] = lastItemRect();
     tooltip("Run or pause the simulation. A failed health check pauses it by itself.");
     ImGui::SameLine();
     if (ImGui::Button("Step  (S)", ImVec2(width, 0))) actions.step(1);
+    actions.ui().item_rects["button.step"] = lastItemRect();
     tooltip("Pause, then advance exactly one time step (a few nanoseconds of simulated time).");
     ImGui::SameLine();
     if (ImGui::Button("Reset  (R)", ImVec2(width, 0))) actions.reset();
+    actions.ui().item_rects["button.reset"] = lastItemRect();
     tooltip("Reload the scene file and start again from its first stage (your parameter changes are dropped).");
 }
 
@@ -111,6 +115,7 @@ void speedControls(GuiActions& actions) {
             speed.realtime_factor = std::max(us_per_s, 1e-6) * 1e-6;
             changed = true;
         }
+        actions.ui().item_rects["speed.realtime"] = lastItemRect();
         tooltip("Simulated time per second of wall-clock time. The cell lives on a microsecond scale: "
                 "10 µs/s shows a fresh cell inflating in about 10 s.");
     } else if (speed.mode == Speed::Mode::StepsPerFrame) {
@@ -121,18 +126,28 @@ void speedControls(GuiActions& actions) {
             speed.steps_per_frame = static_cast<std::uint64_t>(std::max(steps, 1));
             changed = true;
         }
+        actions.ui().item_rects["speed.steps_per_frame"] = lastItemRect();
         tooltip("Time steps computed for every frame the window shows.");
     }
     if (changed) actions.setSpeed(speed);
 }
 
-void fieldPicker(GuiActions& actions) {
+void fieldPicker(const EngineFrame& f, GuiActions& actions) {
+    UiState& ui = actions.ui();
     label("Colour by  1-4");
     const char* fields[] = {"pressure (kPa)", "density (kg/m³)", "speed", "particle mass"};
-    int field = static_cast<int>(actions.ui().field);
+    int field = static_cast<int>(ui.field);
+    const float lock_w = ImGui::CalcTextSize("lock range").x + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemSpacing.x * 2;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - lock_w);
     if (ImGui::Combo("##field", &field, fields, 4)) actions.setField(static_cast<render::Field>(field));
     tooltip("The quantity the fluid particles are coloured by; the colour bar on the right of the cell gives "
             "its scale. Keys 1-4 switch too.");
+    ImGui::SameLine();
+    bool locked = ui.colour_locked && ui.locked_field == ui.field;
+    if (ImGui::Checkbox("lock range", &locked)) actions.lockColourRange(f, locked);
+    ui.item_rects["lock_range"] = lastItemRect();
+    tooltip("Keep the colour bar's present range, so colours stay comparable while the cell dries (unlock: the "
+            "range follows the cell again, centred on the turgor for pressure).");
 }
 
 void waterControls(const EngineFrame& f, GuiActions& actions) {
@@ -157,9 +172,10 @@ void waterControls(const EngineFrame& f, GuiActions& actions) {
     const double lo = 95.0, hi = 100.0;
     const bool changed = ImGui::SliderScalar("##air_rh", ImGuiDataType_Double, &rh_percent, &lo, &hi, "%.2f %% RH");
     const bool active = ImGui::IsItemActive();
+    ui.item_rects["air_rh"] = lastItemRect();
     ImGui::EndDisabled();
     tooltip(present ? "Air at this relative humidity has the water potential Ψₑ (Kelvin relation "
-                      "Ψ = (RT/V̄w) ln RH, V̄w = 1.8e-5 m³/mol): at 25 °C, 99.78 % pulls like −0.3 MPa, "
+                      "Ψ = (RT/Vw) ln RH, Vw = 1.8e-5 m³/mol the molar volume of water): at 25 °C, 99.78 % pulls like −0.3 MPa, "
                       "99.46 % like −0.75 MPa. Moving it sets Ψₑ."
                     : "Not available: this scene has no water transport (osmotic_transport).");
     if (active) ui.editing["air_rh"] = rh_percent;
@@ -173,6 +189,7 @@ void waterControls(const EngineFrame& f, GuiActions& actions) {
     float celsius = static_cast<float>(ui.temperature_K - 273.15);
     if (ImGui::DragFloat("##temperature", &celsius, 0.2f, 0.0f, 40.0f, "at %.0f °C", ImGuiSliderFlags_AlwaysClamp))
         ui.temperature_K = 273.15 + static_cast<double>(celsius);
+    ui.item_rects["temperature"] = lastItemRect();
     tooltip("Temperature T of the Kelvin relation, 0-40 °C: drag sideways, or double-click to type. Only the "
             "humidity conversion uses it (default 25 °C).");
 }
@@ -186,6 +203,7 @@ void presetButtons(const EngineFrame& f, GuiActions& actions) {
     for (int i = 0; i < count; ++i) {
         if (i > 0) ImGui::SameLine();
         if (ImGui::Button(list[i].label, ImVec2(width, 0))) actions.applyWaterPreset(f, list[i]);
+        actions.ui().item_rects[std::string("preset.") + list[i].id] = lastItemRect();
         tooltip(present ? list[i].explanation
                         : "Not available: this scene has no water transport (osmotic_transport), "
                           "so there is no outside water potential to set.");
@@ -208,6 +226,8 @@ void heldAndNotes(const EngineFrame& f, GuiActions& actions) {
             const std::string symbol = key == "osmotic_potential_Pa"    ? "Π"
                                        : key == "external_potential_Pa" ? "Ψₑ"
                                        : key == "permeability_m_Pa_s"   ? "Lp"
+                                       : key == "osmotic_law"           ? "van 't Hoff law"
+                                       : h == "smoothing_rescale.enabled" ? "h rescale"
                                                                         : key;
             names += (names.empty() ? "" : ", ") + symbol;
         }
@@ -245,7 +265,7 @@ void drawControls(const EngineFrame& f, GuiActions& actions) {
     drawAccuracyPicker(f, actions);
     runButtons(f, actions);
     speedControls(actions);
-    fieldPicker(actions);
+    fieldPicker(f, actions);
     sectionTitle("Water relations");
     waterControls(f, actions);
     presetButtons(f, actions);

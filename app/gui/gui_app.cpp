@@ -12,6 +12,8 @@
 #include <ctime>
 #include <exception>
 #include <filesystem>
+#include <limits>
+#include <memory>
 #include <thread>
 
 #include "app/engine_thread/engine_thread.hpp"
@@ -25,11 +27,13 @@
 #include "app/gui/scene_catalog.hpp"
 #include "app/gui/shortcuts.hpp"
 #include "app/gui/status_strip.hpp"
+#include "app/gui/ui_probe.hpp"
 #include "app/gui/view_target.hpp"
 #include "app/gui/window_capture.hpp"
 #include "app/scene_paths.hpp"
 #include "render/png_writer.hpp"
 #include "render/renderer.hpp"
+#include "render/video_writer.hpp"
 #include "render/view_transform.hpp"
 
 namespace cellsim::app::gui {
@@ -75,6 +79,7 @@ public:
           actions_(engine_, scenes_, ui_), renderer_(glProc),
           view_(glProc, chooseSamples(options.msaa_samples, renderer_)), capture_(glProc) {
         ui_.large_font = options.large_font;
+        if (!options.compare_scene_path.empty()) openCompare(options.compare_scene_path);
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;  // fixed layout: nothing to remember, no imgui.ini in the class folder
@@ -102,9 +107,18 @@ public:
     int run();
 
 private:
+    // Compare mode: a second engine (its own scene, sliders and plots), shown beside the first at the same
+    // scale and simulated time; Space, S and R act on both.
+    void openCompare(const std::string& scene_path);
+    void closeCompare();
+    bool comparing() const { return engine_b_ != nullptr; }
+    void syncTimes();
+
     void drawFrame(const EngineFrame& f);
     Rect drawUi(const EngineFrame& f);
     void drawCell(const EngineFrame& f, const Rect& rect, int fb_w, int fb_h);
+    void drawOneCell(const EngineFrame& f, UiState& ui, const Rect& rect, double half_extent_m, const char* label,
+                     int fb_w, int fb_h);
     void saveOutputs(const EngineFrame& f, int fb_w, int fb_h);
     void toggleRecording(const EngineFrame& f);
     void updateRates(const EngineFrame& f);
@@ -116,6 +130,10 @@ private:
     std::vector<ReferenceCurve> references_;
     UiState ui_;
     GuiActions actions_;
+    std::unique_ptr<EngineThread> engine_b_;
+    UiState ui_b_;
+    std::unique_ptr<GuiActions> actions_b_;
+    int selected_cell_ = 0;  // compare mode: the controls act on cell 0 (a) or 1 (b)
     render::Renderer renderer_;
     ViewTarget view_;
     WindowCapture capture_;
@@ -124,11 +142,14 @@ private:
     bool style_large_ = false;
 
     bool recording_ = false;
-    fs::path record_dir_;
+    fs::path record_path_;
+    std::unique_ptr<render::VideoWriterQueue> video_;
+    int record_size_[2] = {0, 0};
     int recorded_frames_ = 0;
     bool check_png_errors_ = false;
     std::string window_title_;
     std::uint64_t drawn_serial_ = 0;  // the engine frame drawn last
+    std::uint64_t drawn_serial_b_ = 0;
     std::vector<KeyPress> key_presses_;  // since the last frame (GLFW callback, main thread)
 
     // Rates: UI frames per second over half-second windows; engine steps per second over the whole run.
@@ -144,7 +165,7 @@ Rect Session::drawUi(const EngineFrame& f) {
     const float width = io.DisplaySize.x, height = io.DisplaySize.y;
     if (ui_.hide_ui) return {0, 0, width, height};
 
-    const float menu_h = drawMenuBar(f, actions_, recording_);
+    const float menu_h = drawMenuBar(f, actions_, recording_, comparing());
     const float scale = fontPixels(ui_.large_font) / fontPixels(false);
     const float panel_w = std::min(0.5f * width, kPanelWidthPx * scale);
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
@@ -154,11 +175,53 @@ Rect Session::drawUi(const EngineFrame& f) {
     ImGui::SetNextWindowPos(ImVec2(width - panel_w, menu_h));
     ImGui::SetNextWindowSize(ImVec2(panel_w, height - menu_h));
     if (ImGui::Begin("Controls", nullptr, fixed)) {
-        drawControls(f, actions_);
+        const EngineFrame* shown = &f;
+        GuiActions* acting = &actions_;
+        if (comparing()) {
+            // One tab per cell: the controls and plots below belong to the cell picked here.
+            if (ImGui::BeginTabBar("cells")) {
+                if (ImGui::BeginTabItem("(a) left cell")) {
+                    selected_cell_ = 0;
+                    ImGui::EndTabItem();
+                }
+                ui_.item_rects["tab.a"] = lastItemRect();
+                if (ImGui::BeginTabItem("(b) right cell")) {
+                    selected_cell_ = 1;
+                    ImGui::EndTabItem();
+                }
+                ui_.item_rects["tab.b"] = lastItemRect();
+                ImGui::EndTabBar();
+            }
+            if (selected_cell_ == 1) {
+                shown = &engine_b_->frame();
+                acting = actions_b_.get();
+            }
+        }
+        ui_b_.item_rects.clear();
+        // What the picture looks like (field, colour lock, speed, temperature) is the window's, for both cells.
+        const auto shareView = [](const UiState& from, UiState& to) {
+            to.field = from.field;
+            to.colour_locked = from.colour_locked;
+            to.locked_field = from.locked_field;
+            to.locked_min_si = from.locked_min_si;
+            to.locked_max_si = from.locked_max_si;
+            to.speed = from.speed;
+            to.temperature_K = from.temperature_K;
+            to.large_font = from.large_font;
+        };
+        if (acting != &actions_) shareView(ui_, ui_b_);
+        drawControls(*shown, *acting);
+        if (acting != &actions_) {
+            shareView(ui_b_, ui_);
+            // The probe reads cell (b)'s controls with a "b:" prefix; notices show in the window's line.
+            for (const auto& [id, r] : ui_b_.item_rects) ui_.item_rects["b:" + id] = r;
+        }
         ImGui::Spacing();
         ImGui::TextUnformatted("Live plots");
         ImGui::Separator();
-        drawPlots(f, references_, kMinPlotHeightPx * scale);
+        drawPlots(*shown, references_, kMinPlotHeightPx * scale);
+        ui_.item_rects["plot.last"] = lastItemRect();  // for the layout test: the last plot's box
+        ui_.panel_scroll_max_px = ImGui::GetScrollMaxY();
     }
     ImGui::End();
 
@@ -194,50 +257,122 @@ Rect Session::drawUi(const EngineFrame& f) {
 
 void Session::drawCell(const EngineFrame& f, const Rect& rect, int fb_w, int fb_h) {
     if (!f.has_scene || rect.w < 8 || rect.h < 8) return;
+    // Keep the scale of the largest cell seen in this run, so drying is seen as shrinking (an auto-fit to
+    // every frame would zoom in as the cell dries and hide exactly what the class should see).
+    const auto track = [](UiState& ui, const EngineFrame& frame) {
+        if (!frame.has_scene) return;
+        if (ui.view_run_id != frame.run_id) {
+            ui.view_run_id = frame.run_id;
+            ui.view_half_extent_m = 0;
+        }
+        ui.view_half_extent_m = std::max(ui.view_half_extent_m,
+                                         render::fitHalfExtent_m(frame.snapshot, render::wallCentroid(frame.snapshot)));
+    };
+    track(ui_, f);
+    if (!comparing()) {
+        drawOneCell(f, ui_, rect, ui_.view_half_extent_m, "", fb_w, fb_h);
+        return;
+    }
+    // Side by side at one scale: the larger of the two cells sets it.
+    const EngineFrame& fb = engine_b_->frame();
+    track(ui_b_, fb);
+    const double half = std::max(ui_.view_half_extent_m, fb.has_scene ? ui_b_.view_half_extent_m : 0.0);
+    const float gap = 4.0f;
+    const float w = 0.5f * (rect.w - gap);
+    drawOneCell(f, ui_, Rect{rect.x, rect.y, w, rect.h}, half, "(a)", fb_w, fb_h);
+    if (fb.has_scene) drawOneCell(fb, ui_, Rect{rect.x + w + gap, rect.y, w, rect.h}, half, "(b)", fb_w, fb_h);
+}
+
+// The field, colour lock and text size are the window's (ui_), shared by both cells in compare mode.
+void Session::drawOneCell(const EngineFrame& f, UiState& ui, const Rect& rect, double half_extent_m, const char* label,
+                          int fb_w, int fb_h) {
     const ImGuiIO& io = ImGui::GetIO();
     const float sx = io.DisplaySize.x > 0 ? fb_w / io.DisplaySize.x : 1.0f;
     const float sy = io.DisplaySize.y > 0 ? fb_h / io.DisplaySize.y : 1.0f;
     const int x = static_cast<int>(rect.x * sx), w = static_cast<int>(rect.w * sx);
     const int h = static_cast<int>(rect.h * sy);
     const int y_from_bottom = fb_h - static_cast<int>(rect.y * sy) - h;
-
-    // Keep the scale of the largest cell seen in this run, so drying is seen as shrinking (an auto-fit to
-    // every frame would zoom in as the cell dries and hide exactly what the class should see).
-    if (ui_.view_run_id != f.run_id) {
-        ui_.view_run_id = f.run_id;
-        ui_.view_half_extent_m = 0;
-    }
-    ui_.view_half_extent_m = std::max(
-        ui_.view_half_extent_m, render::fitHalfExtent_m(f.snapshot, render::wallCentroid(f.snapshot)));
+    if (w < 8 || h < 8) return;
 
     render::RenderOptions options;
     options.width_px = w;
     options.height_px = h;
-    options.field = ui_.field;
-    options.half_extent_m = ui_.view_half_extent_m;
+    options.field = ui.field;
+    if (ui.colour_locked && ui.locked_field == ui.field) options.range = {false, ui.locked_min_si, ui.locked_max_si};
+    options.half_extent_m = half_extent_m;
+    options.panel_label = label;
+    // Large-font mode enlarges the picture's text (header, colour bar, scale bar) as much as the panels'.
+    options.text_scale = fontPixels(ui.large_font) / fontPixels(false);
     view_.bindForDrawing(w, h);
     renderer_.draw(f.snapshot, options);
     view_.blitToWindow(x, y_from_bottom);
 }
 
+void Session::openCompare(const std::string& scene_path) {
+    engine_b_ = std::make_unique<EngineThread>(scene_path, ui_.speed, true, options_.accuracy_preset);
+    actions_b_ = std::make_unique<GuiActions>(*engine_b_, scenes_, ui_b_);
+    actions_.setPartner(engine_b_.get());
+    actions_b_->setPartner(&engine_);
+    selected_cell_ = 0;
+}
+
+void Session::closeCompare() {
+    actions_.setPartner(nullptr);
+    engine_.setTimeLimit(std::numeric_limits<double>::infinity());
+    actions_b_.reset();
+    engine_b_.reset();
+    selected_cell_ = 0;
+}
+
+// Both engines may run at most a little ahead of the slower one (two measurement intervals of the faster
+// one's step), so the two pictures always show the same simulated time to within that.
+void Session::syncTimes() {
+    if (!comparing()) return;
+    const EngineFrame& a = engine_.frame();
+    const EngineFrame& b = engine_b_->frame();
+    if (!a.has_scene || !b.has_scene) {
+        engine_.setTimeLimit(std::numeric_limits<double>::infinity());
+        engine_b_->setTimeLimit(std::numeric_limits<double>::infinity());
+        return;
+    }
+    const double lead = 2.0 * 100.0 * std::max(a.budget.dt_s, b.budget.dt_s);
+    const double limit = std::min(a.snapshot.time_s, b.snapshot.time_s) + lead;
+    engine_.setTimeLimit(limit);
+    engine_b_->setTimeLimit(limit);
+}
+
 void Session::toggleRecording(const EngineFrame& f) {
     if (recording_) {
         recording_ = false;
-        ui_.tell("Recorded " + std::to_string(recorded_frames_) + " frames to " + record_dir_.string() +
-                 (png_queue_.pending() ? " (still writing)" : ""));
-        check_png_errors_ = true;
+        try {
+            video_->finish();  // encodes what is queued, writes the index, renames the file into place
+            ui_.tell("Recorded " + std::to_string(recorded_frames_) + " frames (" +
+                     std::to_string(recorded_frames_ / std::max(1, options_.record_fps)) + " s at " +
+                     std::to_string(options_.record_fps) + " frames/s) to " + record_path_.string());
+        } catch (const std::exception& e) {
+            ui_.tell(std::string("Could not save the video: ") + e.what(), 15.0);
+        }
+        video_.reset();
         return;
     }
-    record_dir_ = fs::absolute("cellsim_frames_" + (f.scene_name.empty() ? "scene" : f.scene_name) + "_" + timestamp());
-    std::error_code ec;
-    fs::create_directories(record_dir_, ec);
-    if (ec) {
-        ui_.tell("Cannot record: cannot create " + record_dir_.string() + ": " + ec.message());
+    record_path_ = fs::absolute("cellsim_" + (f.scene_name.empty() ? "scene" : f.scene_name) + "_" + timestamp() + ".mp4");
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+    try {
+        render::VideoSettings settings;
+        settings.width_px = fb_w;
+        settings.height_px = fb_h;
+        settings.frames_per_second = options_.record_fps;
+        video_ = std::make_unique<render::VideoWriterQueue>(record_path_, settings);
+        record_size_[0] = fb_w;
+        record_size_[1] = fb_h;
+    } catch (const std::exception& e) {
+        ui_.tell(std::string("Cannot record: ") + e.what(), 15.0);
         return;
     }
     recording_ = true;
     recorded_frames_ = 0;
-    ui_.tell("Recording to " + record_dir_.string() + " (F9 stops)");
+    ui_.tell("Recording a video to " + record_path_.string() + " (F9 stops)");
 }
 
 // Screenshot (F12) and recording: read the finished frame (UI included) before it is swapped away.
@@ -251,10 +386,14 @@ void Session::saveOutputs(const EngineFrame& f, int fb_w, int fb_h) {
         check_png_errors_ = true;
     }
     if (recording_) {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%06d.png", recorded_frames_++);
-        // Blocks while 4 frames wait for the encoder: recording runs at the encoder's pace (a few fps).
-        png_queue_.enqueue(record_dir_ / name, fb_w, fb_h, capture_.readTopDown(fb_w, fb_h));
+        if (fb_w != record_size_[0] || fb_h != record_size_[1]) {  // a video keeps one size: a resize stops it
+            toggleRecording(f);
+            ui_.tell("Recording stopped: the window changed size. " + ui_.notice, 15.0);
+        } else {
+            // Encoded on the video's own thread; blocks only while 8 frames wait for it.
+            video_->add(capture_.readTopDown(fb_w, fb_h));
+            ++recorded_frames_;
+        }
     }
     if (check_png_errors_ && png_queue_.pending() == 0) {
         check_png_errors_ = false;
@@ -293,9 +432,15 @@ void Session::drawFrame(const EngineFrame& f) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    ui_.item_rects.clear();
     handleShortcuts(f, actions_, key_presses_);
     key_presses_.clear();
     if (actions_.takeRecordToggle()) toggleRecording(f);
+    if (ui_.compare_toggle_requested) {
+        ui_.compare_toggle_requested = false;
+        if (comparing()) closeCompare();
+        else openCompare(f.scene_path.empty() ? options_.scene_path : f.scene_path);
+    }
     const Rect cell = drawUi(f);
     ImGui::Render();
 
@@ -316,10 +461,13 @@ int Session::run() {
         // Paused and nothing new from the engine: sleep until the user does something (or 0.25 s passes),
         // so a paused window costs no CPU. Running, poll and draw every frame.
         const bool idle = options_.frames == 0 && !engine_.frame().running && !ImGui::IsAnyItemActive() &&
-                          engine_.frame().serial == drawn_serial_ && !recording_;
+                          engine_.frame().serial == drawn_serial_ && !recording_ &&
+                          (!comparing() || (!engine_b_->frame().running && engine_b_->frame().serial == drawn_serial_b_));
         if (idle) glfwWaitEventsTimeout(0.25);
         else glfwPollEvents();
         engine_.refresh();
+        if (comparing()) engine_b_->refresh();
+        syncTimes();
         const EngineFrame& f = engine_.frame();
         if (f.has_scene && window_title_ != f.scene_name) {
             window_title_ = f.scene_name;
@@ -333,6 +481,7 @@ int Session::run() {
                           ++counted >= options_.frames;
         drawFrame(f);
         drawn_serial_ = f.serial;
+        if (comparing()) drawn_serial_b_ = engine_b_->frame().serial;
         if (last && !options_.screenshot_path.empty()) {
             int fb_w = 0, fb_h = 0;
             glfwGetFramebufferSize(window_, &fb_w, &fb_h);
@@ -345,7 +494,20 @@ int Session::run() {
             }
         }
         glfwSwapBuffers(window_);
+        if (!options_.probe_path.empty()) {
+            ProbeWindow pw;
+            glfwGetWindowPos(window_, &pw.x, &pw.y);
+            glfwGetWindowSize(window_, &pw.width, &pw.height);
+            pw.recording = recording_;
+            pw.frame = frames;
+            if (comparing()) {
+                pw.compare_frame = &engine_b_->frame();
+                pw.selected_cell = selected_cell_;
+            }
+            writeProbe(options_.probe_path, f, ui_, pw);
+        }
         engine_.frameShown();
+        if (comparing()) engine_b_->frameShown();
         updateRates(f);
         ++frames;
         if (last) {

@@ -17,6 +17,8 @@ const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 
 
 }  // namespace
 
+const ImWchar* uiGlyphRanges() { return kGlyphRanges; }
+
 float fontPixels(bool large_font) { return large_font ? kLargePx : kNormalPx; }
 
 Fonts loadFonts() {

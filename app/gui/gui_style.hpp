@@ -21,6 +21,9 @@ struct Fonts {
     bool from_dejavu = false;  // false: ImGui's built-in font, scaled (DejaVu was not found)
 };
 
+// The codepoint ranges the fonts are built with (pairs, zero-terminated, as ImGui takes them).
+const ImWchar* uiGlyphRanges();
+
 // Adds both fonts to the atlas; call once after ImGui::CreateContext and before the first frame.
 Fonts loadFonts();
 // Colours, sizes and the default font for the mode; call between frames (before ImGui::NewFrame).

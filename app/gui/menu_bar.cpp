@@ -7,14 +7,14 @@
 
 namespace cellsim::app::gui {
 
-float drawMenuBar(const EngineFrame& f, GuiActions& actions, bool recording) {
+float drawMenuBar(const EngineFrame& f, GuiActions& actions, bool recording, bool compare) {
     float height = 0;
     if (!ImGui::BeginMainMenuBar()) return height;
     height = ImGui::GetWindowSize().y;
     UiState& ui = actions.ui();
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("Screenshot", "F12")) actions.screenshot();
-        if (ImGui::MenuItem(recording ? "Stop recording" : "Record PNG sequence", "F9")) actions.toggleRecording();
+        if (ImGui::MenuItem(recording ? "Stop recording" : "Record video (MP4)", "F9")) actions.toggleRecording();
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Ctrl+Q")) actions.quit();
         ImGui::EndMenu();
@@ -44,6 +44,7 @@ float drawMenuBar(const EngineFrame& f, GuiActions& actions, bool recording) {
     if (ImGui::BeginMenu("View")) {
         if (ImGui::MenuItem("Hide controls", "Tab", ui.hide_ui)) actions.toggleHideUi();
         if (ImGui::MenuItem("Large font", "L", ui.large_font)) actions.toggleLargeFont();
+        if (ImGui::MenuItem("Compare: a second cell beside it", "C", compare)) actions.toggleCompare();
         ImGui::Separator();
         const char* names[] = {"Colour by pressure", "Colour by density", "Colour by speed", "Colour by mass"};
         const char* keys[] = {"1", "2", "3", "4"};

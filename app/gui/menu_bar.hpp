@@ -6,7 +6,7 @@
 namespace cellsim::app::gui {
 
 // Returns the menu bar's height in pixels.
-float drawMenuBar(const EngineFrame& f, GuiActions& actions, bool recording);
+float drawMenuBar(const EngineFrame& f, GuiActions& actions, bool recording, bool compare);
 void drawShortcutWindow(GuiActions& actions);
 
 }  // namespace cellsim::app::gui

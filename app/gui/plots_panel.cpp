@@ -25,7 +25,9 @@ std::string format(const char* fmt, double v) {
 
 void drawPlots(const EngineFrame& f, const std::vector<ReferenceCurve>& references, float min_height_px) {
     const RunHistory& h = f.history;
-    const float avail = ImGui::GetContentRegionAvail().y - 2.0f * ImGui::GetStyle().ItemSpacing.y - 1.0f;
+    // Three plots, each followed by one item spacing; what is left is shared 30/30/40 (and the panel scrolls
+    // once the plots are at their smallest readable height).
+    const float avail = ImGui::GetContentRegionAvail().y - 3.0f * ImGui::GetStyle().ItemSpacing.y - 2.0f;
     // The shrinkage plot is the one to read closely (its own legend, two ratio axes): it gets 40 %.
     const float width = ImGui::GetContentRegionAvail().x;
     const ImVec2 size(width, std::max(min_height_px, 0.3f * avail));

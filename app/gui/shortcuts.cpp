@@ -16,9 +16,10 @@ const ShortcutInfo* shortcutTable(int& count) {
         {"[  ]", "previous / next scene"},
         {"1 2 3 4", "colour by pressure / density / speed / mass"},
         {"F12", "screenshot of the window (PNG, current folder)"},
-        {"F9", "start / stop recording a PNG sequence"},
+        {"F9", "start / stop recording a video (MP4, current folder)"},
         {"Tab", "hide / show the controls"},
         {"L", "large font on / off"},
+        {"C", "compare: a second cell beside the first, its own sliders (tabs (a) / (b))"},
         {"F1", "this list"},
         {"Ctrl+Q", "quit"},
     };
@@ -45,6 +46,7 @@ void handleShortcuts(const EngineFrame& f, GuiActions& actions, const std::vecto
         case GLFW_KEY_F9: actions.toggleRecording(); break;
         case GLFW_KEY_TAB: actions.toggleHideUi(); break;
         case GLFW_KEY_L: actions.toggleLargeFont(); break;
+        case GLFW_KEY_C: if (!ctrl) actions.toggleCompare(); break;
         case GLFW_KEY_F1: actions.ui().show_shortcuts = !actions.ui().show_shortcuts; break;
         case GLFW_KEY_Q: if (ctrl) actions.quit(); break;
         default: break;

@@ -11,18 +11,33 @@
 
 namespace cellsim::app::gui {
 
+struct ItemRect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // window pixels, origin top left
+};
+
 struct UiState {
     render::Field field = render::Field::Pressure;
+    // The colour range held fixed (lock button) while the cell dries, in the field's SI unit; it ends when the
+    // field changes.
+    bool colour_locked = false;
+    render::Field locked_field = render::Field::Pressure;
+    double locked_min_si = 0, locked_max_si = 1;
     bool hide_ui = false;
     bool large_font = false;
     bool show_shortcuts = false;
     bool quit = false;
     bool screenshot_requested = false;       // F12: saved at the end of this frame
+    bool compare_toggle_requested = false;   // View > Compare (C): open or close the second cell
     Speed speed;                             // what the speed controls show (sent with cmd::SetSpeed)
     double temperature_K = kRoomTemperature_K;  // for the humidity <-> Psi_e conversion
 
     // A slider being dragged shows its own value, not the engine's (which lags a frame or two behind).
     std::map<std::string, double> editing;
+    std::string typing;  // the logarithmic slider whose value is being typed (Ctrl+click), "" for none
+
+    // Where the named controls were drawn this frame (for the --probe file that input tests read).
+    std::map<std::string, ItemRect> item_rects;
+    float panel_scroll_max_px = 0;  // how far the controls panel scrolls (0: everything fits)
 
     // One transient line at the bottom of the panel ("screenshot saved to ...").
     std::string notice;

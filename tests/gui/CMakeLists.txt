@@ -28,12 +28,35 @@ if(TARGET cellsim_gui)
   # gui_tests: starts `cellsim gui --frames 60 --screenshot` under xvfb-run and decodes the PNG (stb_image).
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-  add_executable(gui_tests test_main.cpp test_gui_screenshot.cpp test_gui_helpers.cpp)
+  add_executable(gui_tests test_main.cpp test_gui_screenshot.cpp test_gui_helpers.cpp test_glyphs.cpp)
   target_link_libraries(gui_tests PRIVATE cellsim_gui doctest::doctest PkgConfig::STB)
   target_compile_definitions(gui_tests PRIVATE
     CELLSIM_BINARY="$<TARGET_FILE:cellsim>"
     CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+    CELLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CELLSIM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(gui_tests cellsim)
   doctest_discover_tests(gui_tests)
+endif()
+
+if(TARGET cellsim_gui)
+  # Real input (xdotool's XTest events on an Xvfb server of the test's own; app/gui/ui_probe.hpp reads back
+  # the engine's values): gui_input_tests drags every slider and presses every key (about a minute);
+  # gui_preset_tests clicks every water preset on every scene with water transport (long: label hard).
+  foreach(suite gui_input_tests gui_preset_tests)
+    if(suite STREQUAL gui_input_tests)
+      set(suite_source test_gui_input.cpp)
+    else()
+      set(suite_source test_gui_presets.cpp)
+    endif()
+    add_executable(${suite} test_main.cpp x_session.cpp ${suite_source})
+    target_link_libraries(${suite} PRIVATE cellsim_gui doctest::doctest)
+    target_compile_definitions(${suite} PRIVATE
+      CELLSIM_BINARY="$<TARGET_FILE:cellsim>"
+      CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+      CELLSIM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    add_dependencies(${suite} cellsim)
+  endforeach()
+  doctest_discover_tests(gui_input_tests PROPERTIES LABELS gui_input)
+  doctest_discover_tests(gui_preset_tests PROPERTIES LABELS hard)
 endif()
