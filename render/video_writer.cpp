@@ -69,6 +69,7 @@ struct VideoWriter::Impl {
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings& s) : impl_(std::make_unique<Impl>()) {
     Impl& v = *impl_;
+    av_log_set_level(AV_LOG_ERROR);  // libx264's per-file statistics are not for the class
     v.path = path;
     v.tmp = path.string() + ".tmp-" + std::to_string(getpid());
     v.width = s.width_px;
