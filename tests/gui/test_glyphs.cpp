@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 #include <stb/stb_truetype.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -82,6 +83,12 @@ std::vector<int> codepoints(const std::string& utf8) {
     return out;
 }
 
+std::string hexOf(int cp) {
+    char text[16];
+    std::snprintf(text, sizeof text, "U+%04X", cp);
+    return text;
+}
+
 std::string utf8Of(int cp) {
     std::string s;
     if (cp < 0x80) s += static_cast<char>(cp);
@@ -124,7 +131,7 @@ TEST_CASE("glyphs: every character of the window's strings is in its font atlas 
         for (const auto& [cp, where] : charactersUnder(fs::path(CELLSIM_SOURCE_DIR) / dir, ext)) used.emplace(cp, where);
     CHECK(used.size() > 10);  // the walk found the Greek letters, units and sub/superscripts
     for (const auto& [cp, where] : used) {
-        INFO("U+" << std::hex << cp << std::dec << " '" << utf8Of(cp) << "' in " << where);
+        INFO(hexOf(cp) << " '" << utf8Of(cp) << "' in " << where);
         CHECK(inUiRanges(cp));
         CHECK(stbtt_FindGlyphIndex(&info, cp) != 0);
         // ImGui 1.86 draws one glyph per codepoint: a combining mark (U+0300...036F) would not join its letter.
@@ -136,7 +143,7 @@ TEST_CASE("glyphs: every character of the picture's strings is in the renderer's
     const auto used = charactersUnder(fs::path(CELLSIM_SOURCE_DIR) / "render", ".cpp");
     CHECK(used.size() >= 3);  // µ, ³, ₀ at least
     for (const auto& [cp, where] : used) {
-        INFO("U+" << std::hex << cp << std::dec << " '" << utf8Of(cp) << "' in " << where);
+        INFO(hexOf(cp) << " '" << utf8Of(cp) << "' in " << where);
         CHECK(cellsim::render::atlasHasCodepoint(cp));
     }
 }
