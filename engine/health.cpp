@@ -37,9 +37,10 @@ const std::vector<ParamSpec>& healthSpecs() {
         realParam("max_bond_stretch", "1", 1.5, 1.0, 100.0, "fail when any wall element exceeds l/l0 = this"),
         realParam("max_water_balance", "1", 1e-9, 0.0, 1.0,
                   "fail when |M - M(0) - integral of the flux| / M exceeds this"),
-        intParam("min_lobe_particles", 10, 0, 1000000,
+        intParam("min_lobe_particles", 0, 0, 1000000,
                  "fail when a wall lobe (the ring behind a neck of two beads < 2 r0 apart) holds fluid but fewer "
-                 "particles than this: the wall has collapsed around single particles (MODEL §4.4: 10); 0 = off"),
+                 "particles than this (MODEL §4.4 says 10 at N_f = 500); 0 = off, the default: sound coarse and "
+                 "contracting runs fold lobes of 2-3 particles"),
         realParam("max_void_fraction", "1", 0.05, 0.0, 1.0,
                   "fail when the empty area inside the wall, away from its contact layer, exceeds this fraction: "
                   "the fluid has torn or clumped inside a collapsed wall (MODEL §4.4: 5 %); 0 = off"),

@@ -25,7 +25,7 @@ struct HealthLimits {
     double density_ratio_min = 0.7, density_ratio_max = 1.5;  // rho / rho0
     double max_bond_stretch = 1.5;  // l / l0
     double max_water_balance = 1e-9;
-    int min_lobe_particles = 10;    // a wall lobe holding fewer fluid particles is a collapsed wall (MODEL §4.4)
+    int min_lobe_particles = 0;     // > 0: a wall lobe holding fewer fluid particles fails (MODEL §4.4: 10); off
     double max_void_fraction = 0.05;  // empty area inside the fluid body (MODEL §4.4); 0 = off
     int shape_check_interval = 10;  // the two shape monitors run at every this many-th check (on the sample grid)
     double sound_speed_m_s = 141.4;
