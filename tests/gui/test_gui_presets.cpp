@@ -68,7 +68,7 @@ TEST_CASE("gui presets: every water preset on every scene that offers it gives a
             Probe now;
             app.waitFrames(5);
             now = app.probe();
-            INFO(name << " " << preset << ": notice '" << now.text("notice") << "', note '" << now.text("note") << "'");
+            INFO(name << " " << std::string(preset) << ": notice '" << now.text("notice") << "', note '" << now.text("note") << "'");
             if (now.text("notice").find("not offered") != std::string::npos) {
                 // Refused: says why, and nothing changed.
                 CHECK(std::string(preset) == "preset.dried");
@@ -89,7 +89,7 @@ TEST_CASE("gui presets: every water preset on every scene that offers it gives a
                         << now.number("moisture_ratio") << ", health: " << now.text("health_message"));
             CHECK(now.text("healthy") == "1");
             CHECK(steady);
-            MESSAGE(name << " " << preset << ": t " << now.number("time_s") << " s, X/X0 " << now.number("moisture_ratio")
+            MESSAGE(name << " " << std::string(preset) << ": t " << now.number("time_s") << " s, X/X0 " << now.number("moisture_ratio")
                          << ", turgor " << now.number("turgor_Pa") << " Pa, gap " << now.number("potential_gap_Pa")
                          << " Pa, healthy " << now.text("healthy"));
             if (now.text("healthy") != "1") break;
