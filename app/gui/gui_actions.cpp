@@ -82,6 +82,9 @@ void GuiActions::applyWaterPreset(const EngineFrame& f, const WaterPreset& p) {
         for (int i = 0; i < count; ++i) setParameter(switches[i].table, switches[i].key, switches[i].value);
     }
     const double pi_Pa = liveOsmoticPotential(f);
+    // Psi_e is set relative to Pi, so Pi is held too: a protocol stage that moved Pi afterwards (osmotic_jumps
+    // steps it to 0) would otherwise leave Psi_e below Pi and the cell drying without end.
+    if (p.kind != WaterPreset::Kind::Fresh) setParameter("osmotic_transport", "osmotic_potential_Pa", pi_Pa);
     setParameter("osmotic_transport", "external_potential_Pa", presetExternalPotential_Pa(p, pi_Pa));
     ui_.tell(std::string("Preset: ") + p.label);
 }
