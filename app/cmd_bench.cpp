@@ -180,6 +180,8 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     CLI::App* bench = app.add_subcommand("bench", "benchmarks: throughput (cost of a step), accuracy (against cost)");
     bench->require_subcommand(1);
     const std::function<int()> accuracy = addBenchAccuracyCommand(*bench);
+    CLI::App* rim_command = nullptr;
+    const std::function<int()> rim = addBenchRimCommand(*bench, rim_command);
     auto args = std::make_shared<ThroughputArgs>();
     CLI::App* tp = bench->add_subcommand("throughput", "full cell step at N_f = 500, 2000, 8000: particle-steps per second");
     tp->add_flag("--quick", args->quick, "two short points (CI)");
@@ -204,7 +206,8 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     tp->callback([out, results]() {
         if (out->count() == 0 && results->count() == 0) throw CLI::RequiredError("--out or --results");
     });
-    return [tp, args, accuracy]() -> int {
+    return [tp, args, accuracy, rim, rim_command]() -> int {
+        if (rim_command->parsed()) return rim();
         if (!tp->parsed()) return accuracy();
         return runCommand("bench throughput", [&] { return throughput(*args); });
     };

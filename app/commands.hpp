@@ -17,6 +17,7 @@ std::function<int()> addSweepStateCommand(CLI::App& app);  // cmd_sweep.cpp
 std::function<int()> addBenchCommand(CLI::App& app);       // cmd_bench.cpp
 std::function<int()> addCompressCommand(CLI::App& app);    // cmd_compress.cpp
 std::function<int()> addBenchAccuracyCommand(CLI::App& bench);  // cmd_bench_accuracy.cpp (a `bench` subcommand)
+std::function<int()> addBenchRimCommand(CLI::App& bench, CLI::App*& command);  // cmd_bench_rim.cpp (a `bench` subcommand)
 std::function<int()> addValidateCommand(CLI::App& app);    // cmd_validate.cpp
 #ifdef CELLSIM_HAVE_RENDER
 // `cellsim` with no arguments and no display (main_job.cpp): the default scene to ./cellsim-out/.

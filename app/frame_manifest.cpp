@@ -6,10 +6,10 @@
 
 namespace cellsim::app {
 
-FrameManifest::FrameManifest(std::string path) : path_(std::move(path)) {
+FrameManifest::FrameManifest(std::string path, bool pair) : path_(std::move(path)) {
     file_ = std::fopen(path_.c_str(), "w");
     if (!file_) throw OutputError(path_ + ": cannot write");
-    add("file,t_s,turgor_Pa,X_over_X0\n");
+    add(pair ? "file,t_s,turgor_a_Pa,X_over_X0_a,turgor_b_Pa,X_over_X0_b\n" : "file,t_s,turgor_Pa,X_over_X0\n");
 }
 
 FrameManifest::~FrameManifest() {
@@ -20,6 +20,14 @@ std::string FrameManifest::line(const std::string& file, const Snapshot& s) {
     std::ostringstream o;
     o.precision(17);
     o << file << ',' << s.time_s << ',' << s.turgor_Pa << ',' << s.moisture_ratio << '\n';
+    return o.str();
+}
+
+std::string FrameManifest::pairLine(const std::string& file, const Snapshot& a, const Snapshot& b) {
+    std::ostringstream o;
+    o.precision(17);
+    o << file << ',' << a.time_s << ',' << a.turgor_Pa << ',' << a.moisture_ratio << ',' << b.turgor_Pa << ','
+      << b.moisture_ratio << '\n';
     return o.str();
 }
 

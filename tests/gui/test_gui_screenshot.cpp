@@ -1,4 +1,5 @@
-// The window end to end: `cellsim gui --frames 60 --screenshot` under Xvfb, and the no-display message.
+// The window end to end: `cellsim gui --frames 60 --screenshot` on an Xvfb server of its own, and the no-display
+// message.
 #include <doctest/doctest.h>
 #include <stb/stb_image.h>
 #include <sys/wait.h>
@@ -12,6 +13,7 @@
 
 #include "app/gui/gui_style.hpp"
 #include "../si_approx.hpp"
+#include "x_session.hpp"
 
 using cellsim::test::rel;
 
@@ -32,14 +34,17 @@ std::string readFile(const std::string& path) {
 }  // namespace
 
 TEST_CASE("gui: 60 frames under Xvfb with a screenshot showing the controls and the cell") {
-    if (exitStatus(std::system("command -v xvfb-run > /dev/null 2>&1")) != 0) {
-        MESSAGE("xvfb-run is not installed (apt-get install xvfb xauth): test skipped");
+    if (!cellsim::test::haveCommand("Xvfb")) {
+        MESSAGE("Xvfb is not installed (bash .ci/install-packages): test skipped");
         return;
     }
+    // A server of this test's own on a display Xvfb picks (-displayfd): other window tests run beside it.
+    const cellsim::test::XServer x(1280, 800);
+    REQUIRE_MESSAGE(x.ok(), "Xvfb did not start");
     const std::string png = kOut + "/gui_screenshot.png";
     const std::string log = kOut + "/gui_screenshot.log";
     std::filesystem::remove(png);
-    const std::string command = "timeout 300 xvfb-run -a -s \"-screen 0 1280x800x24\" " + kBinary +
+    const std::string command = "DISPLAY=" + x.display() + " timeout 300 " + kBinary +
                                 " gui --frames 60 --screenshot " + png + " > " + log + " 2>&1";
     const int status = exitStatus(std::system(command.c_str()));
     INFO("command: " << command << "\noutput:\n" << readFile(log));
