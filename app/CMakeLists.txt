@@ -1,6 +1,6 @@
 # The thin command-line front end. With CELLSIM_WITH_GL=OFF it still offers the headless physics commands.
 set(CELLSIM_APP_SOURCES main.cpp command_line.cpp command_status.cpp option_checks.cpp output_folder.cpp
-  child_process.cpp state_overrides.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp
+  child_process.cpp state_overrides.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp cmd_bench_rim.cpp
   cmd_compress.cpp cmd_validate.cpp machine_info.cpp scene_paths.cpp progress.cpp)
 if(CELLSIM_WITH_GL)
   list(APPEND CELLSIM_APP_SOURCES cmd_render.cpp frame_export.cpp frame_manifest.cpp main_job.cpp)

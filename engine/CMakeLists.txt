@@ -10,7 +10,7 @@ target_include_directories(cellsim_snapshot INTERFACE ${PROJECT_SOURCE_DIR})
 # World state, kernels, geometry and measurements, water potential, parameters, the worker pool, atomic files.
 add_library(cellsim_core STATIC
   core/atomic_file.cpp core/diagnostics.cpp core/geometry.cpp core/kernel.cpp core/param.cpp
-  core/shape_metrics.cpp core/turgor.cpp core/water_potential.cpp core/worker_pool.cpp core/world.cpp
+  core/rim_pressure.cpp core/shape_metrics.cpp core/turgor.cpp core/water_potential.cpp core/worker_pool.cpp core/world.cpp
   core/world_state.cpp)
 target_include_directories(cellsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cellsim_core PUBLIC Eigen3::Eigen Threads::Threads)
@@ -27,7 +27,7 @@ add_library(cellsim_effects STATIC
 target_link_libraries(cellsim_effects PUBLIC cellsim_core)
 
 # Scene files: parsing, the core parameter tables, accuracy presets, the initial state.
-add_library(cellsim_scene STATIC scene/core_tables.cpp scene/presets.cpp scene/scene.cpp scene/setup.cpp)
+add_library(cellsim_scene STATIC scene/core_tables.cpp scene/dried_recipe.cpp scene/presets.cpp scene/scene.cpp scene/setup.cpp)
 target_link_libraries(cellsim_scene PUBLIC cellsim_effects tomlplusplus::tomlplusplus)
 
 # One time step: the stepper, the neighbour search, the pair blocks and the fused fluid pair pass.
