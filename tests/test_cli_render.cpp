@@ -138,7 +138,7 @@ TEST_CASE("cellsim render: --every shorter than the time step is refused, nothin
     CHECK_FALSE(fs::exists(dir));
 }
 
-TEST_CASE("cellsim render: an interrupted render's manifest lists exactly its whole frames; a rerun clears old ones") {
+TEST_CASE("cellsim render: an interrupted render's manifest lists exactly its whole frames, and a rerun clears old ones") {
     const fs::path dir = fs::temp_directory_path() / ("cellsim_render_killed_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     // Killed (SIGKILL) while writing frames: long enough (200 frames) not to finish in the 3 s it is given.

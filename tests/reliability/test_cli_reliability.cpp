@@ -88,7 +88,7 @@ TEST_CASE("two runs into one --out: the second is refused with exit 2, the first
     fs::remove_all(dir);
 }
 
-TEST_CASE("a lock file left by a killed run does not hold the folder; a held one does") {
+TEST_CASE("a lock file left by a killed run does not hold the folder, a held one does") {
     const fs::path dir = scratch("cellsim_stale_lock");
     const fs::path out = dir / "D";
     fs::create_directories(out);

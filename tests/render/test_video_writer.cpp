@@ -50,7 +50,7 @@ TEST_CASE("video: every frame added is in the file, at the size and rate asked (
     fs::remove(path);
 }
 
-TEST_CASE("video: odd sizes drop the last column and row (4:2:0 needs even sides); the queue encodes off-thread") {
+TEST_CASE("video: odd sizes drop the last column and row (4:2:0 needs even sides), and the queue encodes off-thread") {
     const fs::path path = scratch("cellsim_video_queue_");
     {
         VideoWriterQueue queue(path, VideoSettings{65, 49, 25, 20}, 2);
@@ -65,7 +65,7 @@ TEST_CASE("video: odd sizes drop the last column and row (4:2:0 needs even sides
     fs::remove(path);
 }
 
-TEST_CASE("video: a writer destroyed without finish leaves no file; a wrong frame size is refused") {
+TEST_CASE("video: a writer destroyed without finish leaves no file, and a wrong frame size is refused") {
     const fs::path path = scratch("cellsim_video_abandoned_");
     {
         VideoWriter writer(path, VideoSettings{64, 48, 25, 20});
