@@ -1,6 +1,6 @@
 // cellsim bench rim: the fresh cell run to steady state with the scene's own settings and each accuracy
 // preset; for each, the pressure of the particles within one smoothing length of the wall against the interior
-// (mean, spread, extremes) and the turgor. A measurement for docs/validation.md, no change to the physics.
+// (mean, spread, extremes) and the turgor. A measurement for docs/wall_layer.md, no change to the physics.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
