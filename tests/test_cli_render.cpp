@@ -141,9 +141,10 @@ TEST_CASE("cellsim render: --every shorter than the time step is refused, nothin
 TEST_CASE("cellsim render: an interrupted render's manifest lists exactly its whole frames, and a rerun clears old ones") {
     const fs::path dir = fs::temp_directory_path() / ("cellsim_render_killed_" + std::to_string(::getpid()));
     fs::remove_all(dir);
-    // Killed (SIGKILL) while writing frames: long enough (200 frames) not to finish in the 3 s it is given.
+    // Killed (SIGKILL) while writing frames: 2000 frames, ten times a render that finished within the 3 s it is
+    // given on an idle machine.
     const std::string kill = "sh -c '" + std::string(CELLSIM_BINARY) +
-                             " render --scene fresh_cell --until 200e-6 --every 1e-6 --size 256x256 --out " + dir.string() +
+                             " render --scene fresh_cell --until 2000e-6 --every 1e-6 --size 256x256 --out " + dir.string() +
                              " > /dev/null 2>&1 & p=$!; sleep 3; kill -9 $p; wait $p' > /dev/null 2>&1";
     std::system(kill.c_str());
     REQUIRE(fs::exists(dir / "PARTIAL"));  // the marker: this folder's run did not finish
