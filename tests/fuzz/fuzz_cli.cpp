@@ -28,7 +28,25 @@ bool skipped(const std::vector<std::string>& args) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
+// libFuzzer reads its corpus folders and writes crash files after this returns, relative to the working
+// directory: those paths are made absolute (and artifacts sent to the starting folder) before moving to scratch.
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
+    static std::vector<std::string> kept;
+    static std::vector<char*> rewritten;
+    const std::filesystem::path start = std::filesystem::current_path();
+    bool artifactPrefixGiven = false;
+    for (int i = 0; i < *argc; ++i) {
+        std::string a = (*argv)[i];
+        if (a.rfind("-artifact_prefix=", 0) == 0) artifactPrefixGiven = true;
+        if (i > 0 && !a.empty() && a[0] != '-' && std::filesystem::exists(a)) a = std::filesystem::absolute(a).string();
+        kept.push_back(a);
+    }
+    if (!artifactPrefixGiven) kept.push_back("-artifact_prefix=" + start.string() + "/");
+    for (auto& a : kept) rewritten.push_back(a.data());
+    rewritten.push_back(nullptr);
+    *argc = static_cast<int>(kept.size());
+    *argv = rewritten.data();
+
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("cellsim_fuzz_cli_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     std::filesystem::current_path(dir);
