@@ -17,7 +17,7 @@ target_link_libraries(cellsim_core PUBLIC Eigen3::Eigen Threads::Threads)
 
 # The Effect interface, the registry and every physical effect (one file each).
 add_library(cellsim_effects STATIC
-  effects/effect_registry.cpp effects/fluid_pair_terms.cpp
+  effects/effect_registry.cpp
   effects/continuity_density.cpp effects/dry_solids.cpp effects/leapfrog.cpp effects/morris_viscosity.cpp
   effects/osmotic_transport.cpp effects/pressure.cpp effects/probe.cpp effects/rigid_plates.cpp
   effects/settling_damping.cpp effects/shepard_density.cpp

@@ -179,7 +179,7 @@ TEST_CASE("shepard_density: between passes it is the continuity equation, and th
     World c = w;
     auto cont = test::makeEffect("continuity_density");
     cont->configure(c);
-    cont->run(Phase::Density, c);
+    test::runFluidPairPass(c);  // continuity_density's rate, summed as the stepper sums it
     w.step = 21;  // not a multiple of 20: no pass this step
     const std::vector<double> rho_before = w.fluid.rho_pred;
     shepardPass(w, 20);

@@ -251,13 +251,13 @@ TEST_CASE("pressure and continuity on two particles against the hand-computed qu
     w.fluid.x = {0.0, 6e-6};  // q = 1
     w.fluid.rho_pred = {1010.0, 1005.0};
     w.fluid.vx_pred = {1.0, -1.0};
-    allFluidPairs(w);
     auto p = makeEffect("pressure");
     auto c = makeEffect("continuity_density");
     p->configure(w);
     c->configure(w);
     p->run(Phase::Density, w);
     c->run(Phase::Density, w);
+    REQUIRE(runFluidPairPass(w) == 1);  // the pair sums, as the stepper runs them after the density phase
     p->run(Phase::Forces, w);
     CHECK(w.fluid.pressure[0] == rel(20e6 * 0.010, 1e-12));
     CHECK(w.fluid.pressure[1] == rel(20e6 * 0.005, 1e-12));
@@ -283,10 +283,9 @@ TEST_CASE("morris_viscosity on two particles: hand value, opposes the relative v
     resizeFluid(w, 2, 3e-12, 1000);
     w.fluid.x = {0.0, 3e-6};  // q = 0.5
     w.fluid.vy_pred = {0.2, -0.2};  // shear
-    allFluidPairs(w);
     auto v = makeEffect("morris_viscosity");
     v->configure(w);
-    v->run(Phase::Forces, w);
+    REQUIRE(runFluidPairPass(w) == 1);  // the pair sum, as the stepper runs it
     const double h = 6e-6, q = 0.5, a = 15.0 / (7.0 * std::numbers::pi * h * h);
     const double grad = a / (h * h) * (-9.0 / 4.0 + 19.0 / 8.0 * q - 5.0 / 8.0 * q * q);  // (dW/dr)/r
     const double r2 = 9e-12;
@@ -312,22 +311,25 @@ TEST_CASE("SPH pair forces conserve momentum on a random cloud (pressure also an
         w.fluid.rho_pred[a] = rho(rng);
         w.fluid.mass[a] = mass(rng);
     }
-    allFluidPairs(w);
     auto p = makeEffect("pressure", {{"background_pressure_Pa", 0.0}});
     auto v = makeEffect("morris_viscosity");
+    // Pressure forces are central: angular momentum is conserved too (Morris viscosity acts along v_ab and
+    // conserves linear momentum only). Pressure alone first, on a copy.
+    World pw = w;
+    p->configure(pw);
+    p->run(Phase::Density, pw);
+    REQUIRE(runFluidPairPass(pw) > 100);  // most of the 780 pairs are within 2h
+    double torque = 0, tscale = 0;
+    for (std::size_t a = 0; a < 40; ++a) {
+        torque += pw.fluid.x[a] * pw.fluid.fy[a] - pw.fluid.y[a] * pw.fluid.fx[a];
+        tscale += std::abs(pw.fluid.x[a] * pw.fluid.fy[a]) + std::abs(pw.fluid.y[a] * pw.fluid.fx[a]);
+    }
+    REQUIRE(tscale > 0);
+    CHECK(std::abs(torque) < 1e-14 * tscale);
     p->configure(w);
     v->configure(w);
     p->run(Phase::Density, w);
-    p->run(Phase::Forces, w);
-    // Pressure forces are central: angular momentum is conserved too (Morris viscosity acts along v_ab and
-    // conserves linear momentum only).
-    double torque = 0, tscale = 0;
-    for (std::size_t a = 0; a < 40; ++a) {
-        torque += w.fluid.x[a] * w.fluid.fy[a] - w.fluid.y[a] * w.fluid.fx[a];
-        tscale += std::abs(w.fluid.x[a] * w.fluid.fy[a]) + std::abs(w.fluid.y[a] * w.fluid.fx[a]);
-    }
-    CHECK(std::abs(torque) < 1e-14 * tscale);
-    v->run(Phase::Forces, w);
+    runFluidPairPass(w);
     double sx = 0, sy = 0, scale = 0;
     for (std::size_t a = 0; a < 40; ++a) {
         sx += w.fluid.fx[a];

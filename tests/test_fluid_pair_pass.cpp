@@ -1,7 +1,8 @@
 // The fused fluid pair pass (engine/step/fluid_pair_pass.cpp) over the pair blocks of four (engine/step/pair_blocks.cpp)
 // against an independent all-pairs sum of the same SPH terms written out here from MODEL §2.6, §2.7, §2.9:
 // every pair within 2h counted once, none missed, for each kernel, and still so after the particles moved
-// (less than half the skin) without a rebuild. The blocks themselves against all pairs within their cutoff.
+// (less than half the skin) without a rebuild; and against the stored-pair reference (tests/fluid_pair_reference.hpp)
+// over the neighbour search's pair list. The blocks themselves against all pairs within their cutoff.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "engine/step/neighbour_search.hpp"
 #include "engine/step/pair_blocks.hpp"
 #include "engine/core/world.hpp"
+#include "fluid_pair_reference.hpp"
 
 using namespace cellsim;
 
@@ -56,6 +58,7 @@ World jitteredDisc(KernelType kernel, int radius_spacings, std::vector<double>& 
         pressure_coeff[a] = f.mass[a] * 2e5 * (1.0 + 0.5 * rng.next()) / (1000.0 * 1000.0);
     }
     w.request.fluid_blocks = true;
+    w.request.fluid_pairs = true;  // the stored list too, for the reference
     w.pair_terms.continuity = w.pair_terms.pressure = w.pair_terms.viscosity = true;
     w.pair_terms.pressure_coeff = pressure_coeff.data();
     w.pair_terms.viscosity_Pa_s = 1e-3;
@@ -119,6 +122,15 @@ void checkPassAgainstAllPairs(World& w, const std::vector<double>& mp) {
     CHECK(worstRelative(f.drho, want.drho) < 1e-12);
     CHECK(worstRelative(f.fx, want.fx) < 1e-12);
     CHECK(worstRelative(f.fy, want.fy) < 1e-12);
+    // The stored-pair reference over the search's list (the same per-pair formulas, one pair at a time): the
+    // same pairs, and the same sums to the same round-off bound.
+    World ref = w;
+    for (auto* v : {&ref.fluid.drho, &ref.fluid.fx, &ref.fluid.fy}) std::fill(v->begin(), v->end(), 0.0);
+    test::referencePairSums(ref, ref.pair_terms);
+    CHECK(ref.fluid_pairs.count == want.pairs);
+    CHECK(worstRelative(f.drho, ref.fluid.drho) < 1e-12);
+    CHECK(worstRelative(f.fx, ref.fluid.fx) < 1e-12);
+    CHECK(worstRelative(f.fy, ref.fluid.fy) < 1e-12);
 }
 
 }  // namespace

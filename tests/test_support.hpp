@@ -10,6 +10,8 @@
 
 #include "engine/effects/effect.hpp"
 #include "engine/core/world.hpp"
+#include "engine/step/fluid_pair_pass.hpp"
+#include "engine/step/neighbour_search.hpp"
 
 namespace cellsim::test {
 
@@ -72,6 +74,17 @@ inline void allFluidPairs(World& w) {
             p.grad.push_back(kv.grad_factor);
         }
     p.count = p.i.size();
+}
+
+// The fluid pair terms the configured effects registered in w.pair_terms, summed as the stepper sums them
+// (engine/step/simulation.cpp): the pair blocks from a neighbour search, then the fused pair pass on one
+// thread, added to f.drho, f.fx, f.fy. Returns the pairs within 2h.
+inline std::size_t runFluidPairPass(World& w) {
+    NeighbourSearch search(0.15 * w.smoothing_length_m);
+    search.update(w);
+    FluidPairPass pass;
+    pass.run(w, nullptr);
+    return pass.activePairs();
 }
 
 }  // namespace cellsim::test

@@ -115,7 +115,6 @@ struct FluidPairTerms {
     const double* pressure_coeff = nullptr;  // m_a (P_a + p_b)/rho_a^2 per particle, set by pressure every step
     bool viscosity = false;                  // Morris laminar viscosity (morris_viscosity, MODEL §2.9)
     double viscosity_Pa_s = 0;               // eta [Pa s]
-    bool fused = false;                      // set by the stepper: the pass sums them, the effects do not
     bool any() const { return continuity || pressure || viscosity; }
 };
 

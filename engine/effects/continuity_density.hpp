@@ -1,6 +1,7 @@
 #pragma once
-// The continuity equation's pair term (MODEL §2.7 option 1), summed over the fluid pairs by the fused pair pass
-// (engine/step/fluid_pair_pass.cpp) or over stored pairs (engine/effects/fluid_pair_terms.hpp).
+// The continuity equation's pair term (MODEL §2.7 option 1), summed over the fluid pairs by the stepper's fused
+// pair pass (engine/step/fluid_pair_pass.cpp), and over the stored pairs for shepard_density.
+#include "engine/core/world.hpp"
 
 namespace cellsim::pair_terms {
 
@@ -15,3 +16,11 @@ inline void continuityRates(S m_a, T m_b, T dx, T dy, T dvx, T dvy, T g, T& drho
 }
 
 }  // namespace cellsim::pair_terms
+
+namespace cellsim {
+
+// Adds d rho/dt = sum_b mu_b v_ab . grad_a W_ab over the stored active pairs (world.fluid_pairs), one pair at a
+// time, to f.drho: shepard_density's continuity rate between its passes.
+void addContinuityRatesOverStoredPairs(World& world);
+
+}  // namespace cellsim

@@ -2,7 +2,7 @@
 // The fluid pair terms that read the same kernel gradient, composed: continuity density (MODEL §2.7), pressure
 // (§2.6) and Morris viscosity (§2.9), each written in its effect's header. The effects register their term in
 // World::pair_terms when configured; the stepper's fused pass (engine/step/fluid_pair_pass.cpp) evaluates the
-// composition over the pair blocks, and sumStoredPairs over the stored pair list.
+// composition over the pair blocks, the only place a simulation sums them.
 #include <cstdint>
 
 #include "engine/core/world.hpp"
@@ -70,12 +70,3 @@ inline void pairTerms(const Constants& k, S m_a, T m_b, S mp_a, T mp_b, S rho_a,
 }
 
 }  // namespace cellsim::pair_terms
-
-namespace cellsim {
-
-// Adds `terms` summed over the stored active pairs (world.fluid_pairs: i, j, dx, dy, r2, grad), one pair at a
-// time, to f.drho, f.fx, f.fy: the reference the fused pass is tested against, and Shepard density's continuity
-// rate.
-void sumStoredPairs(World& world, const FluidPairTerms& terms);
-
-}  // namespace cellsim

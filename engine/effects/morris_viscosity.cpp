@@ -1,8 +1,8 @@
 // Morris, Fox & Zhu (1997) laminar viscosity (MODEL §2.9 option M):
 //   dv_a/dt = sum_b mu_b (eta_a + eta_b) (r_ab . grad_a W_ab) / (rho_a rho_b (r_ab^2 + 0.01 h^2)) v_ab
-// The pair sum is one term of the fused fluid pair pass (engine/step/fluid_pair_pass.cpp), which the stepper runs.
+// The pair force is written once, in morris_viscosity.hpp; the stepper sums it over the fluid pairs in its fused
+// pair pass (engine/step/fluid_pair_pass.cpp).
 #include "engine/effects/effects.hpp"
-#include "engine/effects/fluid_pair_terms.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -16,13 +16,7 @@ public:
         world.pair_terms.viscosity = true;
         world.pair_terms.viscosity_Pa_s = eta_Pa_s_;
     }
-    void run(Phase, World& world) override {
-        if (world.pair_terms.fused) return;  // summed by the stepper's pair pass
-        FluidPairTerms mine;
-        mine.viscosity = true;
-        mine.viscosity_Pa_s = eta_Pa_s_;
-        sumStoredPairs(world, mine);
-    }
+    void run(Phase, World&) override {}  // the force is summed by the stepper's pair pass
     StepLimit stepLimit(const World& world) const override {
         // Viscous diffusion limit 0.125 h^2 / nu (MODEL §5.3).
         const double nu = eta_Pa_s_ / world.rest_density_kg_m3;

@@ -1,6 +1,6 @@
 #pragma once
-// Morris, Fox & Zhu laminar viscosity's pair term (MODEL §2.9 option M), summed over the fluid pairs by the fused
-// pair pass (engine/step/fluid_pair_pass.cpp) or over stored pairs (engine/effects/fluid_pair_terms.hpp).
+// Morris, Fox & Zhu laminar viscosity's pair term (MODEL §2.9 option M), summed over the fluid pairs by the
+// stepper's fused pair pass (engine/step/fluid_pair_pass.cpp).
 
 namespace cellsim::pair_terms {
 

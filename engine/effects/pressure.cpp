@@ -5,11 +5,11 @@
 // only, balanced by an equal external pressure on every wall segment, so in the continuum it cancels exactly
 // while discretely it keeps the fluid in compression for tensions below p_b (no tensile instability).
 // Turgor, the flux law and all outputs keep P = K(rho/rho0 - 1).
-// The pair sum is one term of the fused fluid pair pass (engine/step/fluid_pair_pass.cpp), which the stepper runs.
+// The pair force is written once, in pressure.hpp; the stepper sums it over the fluid pairs in its fused pair
+// pass (engine/step/fluid_pair_pass.cpp), after the density phase has set the coefficients below.
 #include <cmath>
 
 #include "engine/effects/effects.hpp"
-#include "engine/effects/fluid_pair_terms.hpp"
 #include "engine/core/worker_pool.hpp"
 
 namespace cellsim::effects {
@@ -50,13 +50,8 @@ private:
         });
         world.pair_terms.pressure_coeff = mass_p_over_rho2_.data();
     }
+    // The pair force is the stepper's; the Forces phase adds only the background pressure's load on the wall.
     void applyForces(World& world) const {
-        if (!world.pair_terms.fused) {  // otherwise summed by the stepper's pair pass
-            FluidPairTerms mine;
-            mine.pressure = true;
-            mine.pressure_coeff = mass_p_over_rho2_.data();
-            sumStoredPairs(world, mine);
-        }
         if (background_Pa_ > 0.0) loadWallWithExternalPressure(world);
     }
     // Inward force p_b * H * (segment length) along the segment normal, half to each end bead.

@@ -1,6 +1,6 @@
 #pragma once
-// The symmetric SPH pressure force's pair term (MODEL §2.6), summed over the fluid pairs by the fused pair pass
-// (engine/step/fluid_pair_pass.cpp) or over stored pairs (engine/effects/fluid_pair_terms.hpp).
+// The symmetric SPH pressure force's pair term (MODEL §2.6), summed over the fluid pairs by the stepper's fused
+// pair pass (engine/step/fluid_pair_pass.cpp).
 
 namespace cellsim::pair_terms {
 

@@ -9,7 +9,7 @@
 // form = "summation", the pass alone, is kept to show MODEL §4.4.2's failure. Accuracy and cost against
 // continuity density: docs/accuracy.md.
 #include "engine/effects/effects.hpp"
-#include "engine/effects/fluid_pair_terms.hpp"
+#include "engine/effects/continuity_density.hpp"
 
 namespace cellsim::effects {
 namespace {
@@ -24,17 +24,11 @@ public:
         world.request.kernel_values = true;  // the pass needs W itself, not only its gradient
     }
     void run(Phase, World& world) override {
-        if (continuity_) continuityRate(world);
+        if (continuity_) addContinuityRatesOverStoredPairs(world);
         if (world.step % interval_ == 0) shepardPass(world);
     }
 
 private:
-    // d rho_a/dt = sum_b mu_b (v_a - v_b) . grad_a W_ab: continuity_density's term, over the stored pairs.
-    static void continuityRate(World& world) {
-        FluidPairTerms continuity;
-        continuity.continuity = true;
-        sumStoredPairs(world, continuity);
-    }
     void shepardPass(World& world) {
         auto& f = world.fluid;
         const auto& p = world.fluid_pairs;

@@ -103,7 +103,6 @@ void Simulation::configureEffects() {
     world_.request = NeighbourRequest{};
     world_.pair_terms = FluidPairTerms{};
     for (auto& e : effects_) e->configure(world_);
-    world_.pair_terms.fused = world_.pair_terms.any();
 }
 
 void Simulation::configureAll() {
@@ -170,7 +169,7 @@ void Simulation::step() {
     std::fill(w.fy.begin(), w.fy.end(), 0.0);
     world_.wall_elastic_energy_J = 0.0;  // summed by the wall effects with their forces
     runPhase(Phase::Density);
-    if (world_.pair_terms.fused) {
+    if (world_.pair_terms.any()) {
         // The fluid pair sums of continuity, pressure and viscosity in one loop (engine/step/fluid_pair_pass.hpp),
         // after the density phase has set the per-particle pressure terms; counted as forces.
         const auto t0 = start();

@@ -1,6 +1,7 @@
 // Google Benchmark of the fused fluid pair pass alone (docs/performance.md): the pass over
-// blocks of four (what the stepper runs) against the scalar path over the stored active pairs (what an effect
-// run on its own uses), on a jittered square lattice disc at h = 1.2 Delta with the fresh cell's spacing.
+// blocks of four (what the stepper runs) against the scalar path over the stored active pairs (the tests'
+// reference, tests/fluid_pair_reference.hpp), on a jittered square lattice disc at h = 1.2 Delta with the fresh
+// cell's spacing.
 // Reports s_per_pair, the wall time per pair within 2h (printed with an SI prefix: 4.5n = 4.5 ns). Not a
 // test: it prints numbers and asserts nothing.
 //   build/bin/pair_pass_bench [--benchmark_repetitions=5]
@@ -9,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/effects/fluid_pair_terms.hpp"
+#include "../fluid_pair_reference.hpp"
 #include "engine/step/fluid_pair_pass.hpp"
 #include "engine/step/neighbour_search.hpp"
 #include "engine/core/world.hpp"
@@ -81,7 +82,7 @@ void blocksOfFour(benchmark::State& st) {
 void storedPairsScalar(benchmark::State& st) {
     Disc d(static_cast<int>(st.range(0)));
     for (auto _ : st) {
-        sumStoredPairs(d.world, d.world.pair_terms);
+        test::referencePairSums(d.world, d.world.pair_terms);
         benchmark::DoNotOptimize(d.world.fluid.fx.data());
     }
     st.counters["particles"] = static_cast<double>(d.world.fluid.size());
