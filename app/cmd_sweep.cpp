@@ -2,20 +2,17 @@
 // A per-case scene ([[state]] tables, protocol P1) runs its states in parallel (--jobs); a continuous scene
 // (protocol P2) is one run whose stages marked `state = true` are the states (the drying path matters: each
 // level starts from the one before, as in an oven); with `steady_state.branch_holds` its states' holds run as
-// branches off the drying path, on --jobs threads (engine/run/branched_sweep.hpp). Either way every state's run writes
-// DIR/states/NN/stages.csv and a state file per stage end, and the figures are made from those files, so
-// `--emit-jobs` (one `cellsim run` line per state, for GNU parallel or a Slurm array) and `--merge` give the
-// same outputs as a local sweep.
-#include <atomic>
+// branches off the drying path, on --jobs threads. The runs are engine/study/sweep_runner.hpp's: every state's
+// run writes DIR/states/NN/stages.csv and a state file per stage end, and the figures are made from those
+// files, so `--emit-jobs` (one `cellsim run` line per state, for GNU parallel or a Slurm array) and `--merge`
+// give the same outputs as a local sweep.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "app/child_process.hpp"
 #include "app/command_status.hpp"
@@ -25,13 +22,12 @@
 #include "app/scene_paths.hpp"
 #include "engine/core/input_error.hpp"
 #include "engine/core/atomic_file.hpp"
-#include "engine/output/run_outputs.hpp"
 #include "engine/run/branched_sweep.hpp"
 #include "engine/run/runner.hpp"
-#include "engine/run/state_file.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/core/state_archive.hpp"
 #include "engine/study/sweep.hpp"
+#include "engine/study/sweep_runner.hpp"
 #ifdef CELLSIM_HAVE_RENDER
 #include "render/headless_renderer.hpp"
 #include "render/image_compose.hpp"
@@ -55,103 +51,8 @@ struct SweepArgs {
     bool check_only = false;
 };
 
-std::string stateDir(const fs::path& out, std::size_t j) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%02zu", j % 100000);
-    return (out / "states" / name).string();
-}
-
-std::string lastGoodFile(const std::string& dir) { return (fs::path(dir) / "last_good.state").string(); }
-
-std::string stageFile(const std::string& dir, std::size_t stage) {
-    char name[48];  // "stage_" + up to 20 digits + ".state": never truncated
-    std::snprintf(name, sizeof name, "stage_%02zu.state", stage + 1);
-    return (fs::path(dir) / name).string();
-}
-
-// A continuous scene with branched holds (engine/run/branched_sweep.hpp): the same files as an unbranched run.
-void runBranchedState(const Scene& scene, const std::string& dir, int jobs) {
-    std::mutex mutex;
-    BranchedRunResult r;
-    try {
-        r = runBranched(scene, jobs, [&](const StageEnd& end) {
-            writeStateFile(stageFile(dir, end.record.index), end.state);
-            std::lock_guard<std::mutex> lock(mutex);
-            std::fprintf(stderr, "  stage %zu/%zu done%s: %s\n", end.record.index + 1, scene.stages.size(),
-                         end.on_branch ? " (its branch)" : "", end.record.label.c_str());
-        });
-    } catch (const BranchedRunFailure& e) {
-        if (e.last_good.empty()) throw RunUnstable(dir + ": " + e.what());
-        const std::string state = lastGoodFile(dir);
-        writeStateFile(state, e.last_good);
-        throw RunUnstable(dir + ": " + e.what() + "; last good state saved to " + state);
-    }
-    writeFileAtomic((fs::path(dir) / "stages.csv").string(), stagesCsv(r.records, r.height_m));
-    std::fprintf(stderr, "  %llu steps: %llu on the drying path, %llu on the branches\n",
-                 static_cast<unsigned long long>(r.path_steps + r.branch_steps),
-                 static_cast<unsigned long long>(r.path_steps), static_cast<unsigned long long>(r.branch_steps));
-}
-
-// One state's run: the scene's protocol to its end; stages.csv and a state file at each stage end. `jobs`
-// threads serve a continuous scene's branched holds.
-void runState(const Scene& scene, const std::string& dir, int jobs) {
-    fs::create_directories(dir);
-    if (branchesHolds(scene)) return runBranchedState(scene, dir, jobs);
-    Runner runner{Scene(scene)};
-    std::size_t saved = 0;
-    while (runner.advance(RunTarget{-1, true}) || runner.protocol().records().size() > saved) {
-        for (; runner.protocol().records().size() > saved; ++saved) runner.save(stageFile(dir, saved));
-        if (!runner.healthy() || runner.protocol().done()) break;
-    }
-    writeFileAtomic((fs::path(dir) / "stages.csv").string(),
-                    stagesCsv(runner.protocol().records(), runner.sim().world().height_m));
-    if (!runner.healthy()) {
-        writeStateFile(lastGoodFile(dir), runner.lastGoodState());
-        throw RunUnstable(dir + ": " + runner.failure().message + "; last good state saved to " + lastGoodFile(dir));
-    }
-}
-
-std::vector<Scene> stateScenes(const Scene& scene) {
-    std::vector<Scene> out;
-    if (scene.states.empty()) {
-        out.push_back(scene);
-        return out;
-    }
-    for (std::size_t j = 0; j < scene.states.size(); ++j) {
-        Scene s = sceneForState(scene, j);
-        // In a per-case sweep each run's last stage is its state; the reference case marks its own.
-        for (auto& st : s.stages) st.sweep_state = st.fresh_reference = false;
-        s.stages.back().sweep_state = true;
-        s.stages.back().label = scene.states[j].label;
-        s.stages.back().fresh_reference = scene.states[j].fresh_reference;
-        out.push_back(std::move(s));
-    }
-    return out;
-}
-
-// Runs the states not marked done (finished in an interrupted earlier sweep) on `jobs` threads.
-void runAll(const std::vector<Scene>& scenes, const std::vector<bool>& done, const fs::path& out, int jobs) {
-    std::atomic<std::size_t> next{0};
-    std::mutex mutex;
-    std::exception_ptr error;
-    auto worker = [&] {
-        for (std::size_t j; (j = next++) < scenes.size();) {
-            if (done[j]) continue;
-            try {
-                runState(scenes[j], stateDir(out, j), scenes.size() == 1 ? jobs : 1);
-                std::lock_guard<std::mutex> lock(mutex);
-                std::fprintf(stderr, "  state %zu/%zu done\n", j + 1, scenes.size());
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (!error) error = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::max(1, std::min<int>(jobs, static_cast<int>(scenes.size()))); ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-}
+// The state runs' progress, a line each on stderr.
+void progressLine(const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }
 
 // What the states' results depend on: the scene file's bytes (a rerun resumes only the same input).
 std::string sweepFingerprint(const Scene& scene) {
@@ -213,14 +114,14 @@ std::string gnuplotScript(const std::vector<ReferenceSet>& refs) {
 void statesPicture(const std::vector<Scene>& scenes, const fs::path& out, const std::vector<SweepRow>& rows) {
     std::vector<Snapshot> shots;
     for (std::size_t j = 0; j < scenes.size(); ++j) {
-        const CsvTable t = readCsv(stateDir(out, j) + "/stages.csv");
+        const CsvTable t = readCsv(sweepStateDir(out, j) + "/stages.csv");
         const int cs = t.column("sweep_state");
         for (std::size_t r = 0; r < t.rows.size(); ++r) {
             if (t.rows[r][static_cast<std::size_t>(cs)] != 1) continue;
             char name[48];
             std::snprintf(name, sizeof name, "/stage_%02zu.state", (r + 1) % 100000);
             Runner runner{Scene(scenes[j])};
-            runner.load(stateDir(out, j) + name);
+            runner.load(sweepStateDir(out, j) + name);
             Snapshot s = runner.snapshot();
             s.scene_name = rows.size() > shots.size() ? rows[shots.size()].label : s.scene_name;
             shots.push_back(std::move(s));
@@ -277,7 +178,7 @@ int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::pa
     else std::fprintf(stderr, "sweep: gnuplot failed or is missing (see %s); the CSV and script are written\n",
                       (out / "gnuplot.log").c_str());
 #ifdef CELLSIM_HAVE_RENDER
-    if (scene) statesPicture(stateScenes(*scene), out, rows);
+    if (scene) statesPicture(sweepStateScenes(*scene), out, rows);
 #else
     (void)scene;
 #endif
@@ -333,7 +234,7 @@ int sweep(const SweepArgs& a) {
     }
     if (a.scene.empty()) throw InputError("--scene FILE is required (except with --merge)");
     const Scene scene = loadScene(resolveScene(a.scene));
-    std::vector<Scene> scenes = stateScenes(scene);
+    std::vector<Scene> scenes = sweepStateScenes(scene);
     bool any_state = false;
     for (const auto& s : scenes)
         for (const auto& st : s.stages) any_state = any_state || st.sweep_state;
@@ -351,7 +252,7 @@ int sweep(const SweepArgs& a) {
         std::ostringstream o;
         for (std::size_t j = 0; j < scenes.size(); ++j)
             o << "cellsim sweep-state --scene " << fs::absolute(scene.path).string() << " --state " << j << " --out "
-              << fs::absolute(stateDir(out, j)).string() << "\n";
+              << fs::absolute(sweepStateDir(out, j)).string() << "\n";
         writeFileAtomic(a.emit_jobs, o.str());
         std::printf("wrote %s (%zu jobs); then: cellsim sweep --scene %s --merge %s --out %s\n", a.emit_jobs.c_str(),
                     scenes.size(), a.scene.c_str(), a.out.c_str(), a.out.c_str());
@@ -368,7 +269,7 @@ int sweep(const SweepArgs& a) {
     std::size_t kept = 0;
     if (resumable)
         for (std::size_t j = 0; j < scenes.size(); ++j)
-            if (fs::exists(fs::path(stateDir(out, j)) / "stages.csv", ec)) done[j] = true, ++kept;
+            if (fs::exists(fs::path(sweepStateDir(out, j)) / "stages.csv", ec)) done[j] = true, ++kept;
     if (kept > 0) {
         std::fprintf(stderr, "sweep %s: resuming an interrupted sweep: %zu of %zu state run(s) finished earlier are kept\n",
                      scene.name.c_str(), kept, scenes.size());
@@ -382,10 +283,10 @@ int sweep(const SweepArgs& a) {
     writeFileAtomic((out / kSweepInputName).string(), fingerprint);
     const auto t0 = std::chrono::steady_clock::now();
     std::fprintf(stderr, "sweep %s: %zu run(s) on %d job(s)\n", scene.name.c_str(), scenes.size() - kept, a.jobs);
-    runAll(scenes, done, out, a.jobs);
+    runSweepStates(scenes, done, out, a.jobs, progressLine);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::vector<std::string> dirs;
-    for (std::size_t j = 0; j < scenes.size(); ++j) dirs.push_back(stateDir(out, j));
+    for (std::size_t j = 0; j < scenes.size(); ++j) dirs.push_back(sweepStateDir(out, j));
     const int status = merge(&scene, dirs, out, a, wall);
     folder.complete();
     return status;
@@ -415,7 +316,7 @@ std::function<int()> addSweepStateCommand(CLI::App& app) {
     return [a]() -> int {
         return runCommand("sweep-state", [&] {
             const Scene scene = loadScene(resolveScene(a->first.scene));
-            const std::vector<Scene> scenes = stateScenes(scene);
+            const std::vector<Scene> scenes = sweepStateScenes(scene);
             if (a->second >= scenes.size())
                 throw InputError("--state " + std::to_string(a->second) + ": the scene has " +
                                  std::to_string(scenes.size()) + " state run(s)");
@@ -423,7 +324,7 @@ std::function<int()> addSweepStateCommand(CLI::App& app) {
             OutputFolder folder(a->first.out, "sweep-state");
             folder.clear({"stages.csv", "last_good.state"});
             folder.clearMatching("stage_", {".state"});
-            runState(scenes[a->second], a->first.out, 1);
+            runSweepState(scenes[a->second], a->first.out, 1, progressLine);
             folder.complete();
             std::printf("wrote %s/stages.csv\n", a->first.out.c_str());
             return 0;

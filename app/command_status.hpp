@@ -5,17 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/input_error.hpp"  // InputError, OutputError (exit 2), RunUnstable (exit 3)
+
 namespace cellsim::app {
 
 constexpr int kExitOk = 0;
 constexpr int kExitInput = 2;     // bad input: nothing was started, or the outputs name what is missing
 constexpr int kExitUnstable = 3;  // the run stopped with a diagnosis (health check, numerical fault)
-
-// A run that went unstable (or a sweep state that did); its message carries the diagnosis.
-class RunUnstable : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 // --check: every input and path checked as for a run, then nothing run and nothing written.
 constexpr const char* kCheckHelp = "check every input and path, then exit (0: the command would start) without running or writing";

@@ -44,10 +44,11 @@ target_link_libraries(cellsim_run PUBLIC cellsim_step)
 add_library(cellsim_output STATIC output/run_outputs.cpp output/vtk_writer.cpp)
 target_link_libraries(cellsim_output PUBLIC cellsim_run)
 
-# Studies over many runs and their references: the figure-4 tables and fits, CSV input; the accuracy-versus-cost
-# study and its chart; the validation page; the compression study and its membrane model.
+# Studies over many runs and their references: the drying sweep's state runs (on their own threads), its
+# figure-4 tables and fits, CSV input; the accuracy-versus-cost study and its chart; the validation page; the
+# compression study and its membrane model.
 add_library(cellsim_study STATIC study/accuracy_study.cpp study/compression_reference.cpp study/compression_study.cpp
-  study/pareto_chart.cpp study/sweep.cpp study/validation_page.cpp)
+  study/pareto_chart.cpp study/sweep.cpp study/sweep_runner.cpp study/validation_page.cpp)
 target_link_libraries(cellsim_study PUBLIC cellsim_output)
 
 # Everything, for the app and the tests.

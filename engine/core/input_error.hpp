@@ -18,4 +18,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// A run that went unstable or failed (a health check, a numerical fault; also a sweep's state run): the message
+// carries the diagnosis. The command line turns it into exit status 3.
+class RunUnstable : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 }  // namespace cellsim
