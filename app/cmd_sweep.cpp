@@ -208,6 +208,8 @@ void checkReferences(const std::vector<std::string>& files) {
         const CsvTable t = readCsv(f);
         if (t.column("X_over_X0") < 0)
             throw InputError("--reference " + f + ": no column X_over_X0 (expected the columns of assets/reference/*.csv)");
+        for (const std::string& name : sweepColumns())  // the columns the figures and fits read are numbers
+            if (const int c = t.column(name); c >= 0) t.requireNumbers(c);
     }
 }
 

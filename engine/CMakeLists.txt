@@ -7,9 +7,10 @@
 add_library(cellsim_snapshot INTERFACE)
 target_include_directories(cellsim_snapshot INTERFACE ${PROJECT_SOURCE_DIR})
 
-# World state, kernels, geometry and measurements, water potential, parameters, the worker pool, atomic files.
+# World state, kernels, geometry and measurements, water potential, parameters, the worker pool, atomic files,
+# the CSV reader.
 add_library(cellsim_core STATIC
-  core/atomic_file.cpp core/diagnostics.cpp core/geometry.cpp core/kernel.cpp core/param.cpp
+  core/atomic_file.cpp core/csv_table.cpp core/diagnostics.cpp core/geometry.cpp core/kernel.cpp core/param.cpp
   core/rim_pressure.cpp core/shape_metrics.cpp core/turgor.cpp core/water_potential.cpp core/worker_pool.cpp core/world.cpp
   core/world_state.cpp)
 target_include_directories(cellsim_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -45,7 +46,7 @@ add_library(cellsim_output STATIC output/run_outputs.cpp output/vtk_writer.cpp)
 target_link_libraries(cellsim_output PUBLIC cellsim_run)
 
 # Studies over many runs and their references: the drying sweep's state runs (on their own threads), its
-# figure-4 tables and fits, CSV input; the accuracy-versus-cost study and its chart; the validation page; the
+# figure-4 tables and fits; the accuracy-versus-cost study and its chart; the validation page; the
 # compression study and its membrane model.
 add_library(cellsim_study STATIC study/accuracy_study.cpp study/compression_reference.cpp study/compression_study.cpp
   study/pareto_chart.cpp study/sweep.cpp study/sweep_runner.cpp study/validation_page.cpp)

@@ -1,58 +1,28 @@
 #include "app/gui/reference_curves.hpp"
 
 #include <algorithm>
-#include <cstdlib>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "engine/core/csv_table.hpp"
+#include "engine/core/input_error.hpp"
+
 namespace cellsim::app::gui {
-namespace {
 
-std::vector<std::string> splitCsvLine(const std::string& line) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream in(line);
-    while (std::getline(in, cell, ',')) {
-        const auto first = cell.find_first_not_of(" \t\r\"");
-        const auto last = cell.find_last_not_of(" \t\r\"");
-        cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
-    }
-    return cells;
-}
-
-bool parseNumber(const std::string& text, double& value) {
-    if (text.empty()) return false;
-    char* end = nullptr;
-    value = std::strtod(text.c_str(), &end);
-    return end && *end == '\0';
-}
-
-}  // namespace
-
-ReferenceCurve parseReferenceCsv(const std::string& text, const std::string& label) {
+ReferenceCurve parseReferenceCsv(const std::string& text, const std::string& label, const std::string& source) {
     ReferenceCurve curve;
     curve.label = label;
-    std::istringstream in(text);
-    std::string line;
-    int x_col = -1, a_col = -1;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;  // comments say where the data come from
-        const auto cells = splitCsvLine(line);
-        if (x_col < 0) {  // the first other line is the header
-            for (std::size_t i = 0; i < cells.size(); ++i) {
-                if (cells[i] == "X_over_X0") x_col = static_cast<int>(i);
-                if (cells[i] == "A_over_A0") a_col = static_cast<int>(i);
-            }
-            if (x_col < 0 || a_col < 0) return curve;
-            continue;
-        }
-        double x = 0, a = 0;
-        if (static_cast<int>(cells.size()) > std::max(x_col, a_col) && parseNumber(cells[x_col], x) &&
-            parseNumber(cells[a_col], a)) {
-            curve.moisture_ratio.push_back(x);
-            curve.area_ratio.push_back(a);
-        }
+    const CsvTable t = parseCsv(text, source.empty() ? label : source);  // '#' comments say where the data come from
+    const int x_col = t.column("X_over_X0"), a_col = t.column("A_over_A0");
+    if (x_col < 0 || a_col < 0) return curve;
+    for (std::size_t r = 0; r < t.text.size(); ++r) {
+        const double x = t.number(r, x_col), a = t.number(r, a_col);
+        if (std::isnan(x) || std::isnan(a)) continue;  // a point without its moisture or its area is not drawn
+        curve.moisture_ratio.push_back(x);
+        curve.area_ratio.push_back(a);
     }
     return curve;
 }
@@ -66,11 +36,15 @@ std::vector<ReferenceCurve> loadReferenceCurves(const std::string& directory) {
     std::sort(files.begin(), files.end());
     std::vector<ReferenceCurve> curves;
     for (const auto& file : files) {
-        std::ifstream in(file);
+        std::ifstream in(file, std::ios::binary);
         std::stringstream text;
         text << in.rdbuf();
-        ReferenceCurve curve = parseReferenceCsv(text.str(), file.stem().string());
-        if (!curve.moisture_ratio.empty()) curves.push_back(std::move(curve));
+        try {
+            ReferenceCurve curve = parseReferenceCsv(text.str(), file.stem().string(), file.string());
+            if (!curve.moisture_ratio.empty()) curves.push_back(std::move(curve));
+        } catch (const InputError& e) {  // the window opens without this file's curve, and says why
+            std::fprintf(stderr, "cellsim gui: reference curve not drawn: %s\n", e.what());
+        }
     }
     return curves;
 }

@@ -12,9 +12,11 @@ struct ReferenceCurve {
     std::vector<double> area_ratio;      // A/A0 [1]
 };
 
-// Rows with a missing or non-numeric value in either column are skipped; empty when the columns are absent.
-ReferenceCurve parseReferenceCsv(const std::string& text, const std::string& label);
-// Every usable *.csv in the directory, sorted by name; nothing (no error) when the directory is absent.
+// Rows with an empty cell in either column are skipped; empty when the columns are absent. A cell that is not a
+// number, or a malformed line, is an InputError naming `source` (the file; `label` when empty), line and column.
+ReferenceCurve parseReferenceCsv(const std::string& text, const std::string& label, const std::string& source = "");
+// Every usable *.csv in the directory, sorted by name; nothing (no error) when the directory is absent. A file
+// with bad input is left out, with its error on stderr.
 std::vector<ReferenceCurve> loadReferenceCurves(const std::string& directory);
 
 }  // namespace cellsim::app::gui

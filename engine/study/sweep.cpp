@@ -24,61 +24,6 @@ double SweepRow::get(const std::string& column) const {
     return it == values.end() ? NAN : it->second;
 }
 
-int CsvTable::column(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-        if (header[i] == name) return static_cast<int>(i);
-    return -1;
-}
-
-namespace {
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-    std::vector<std::string> cells;
-    std::string cell;
-    bool quoted = false;
-    for (char c : line) {
-        if (c == '"') quoted = !quoted;
-        else if (c == ',' && !quoted) {
-            cells.push_back(cell);
-            cell.clear();
-        } else if (c != '\r') cell += c;
-    }
-    cells.push_back(cell);
-    return cells;
-}
-
-}  // namespace
-
-CsvTable readCsv(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open");
-    CsvTable t;
-    std::string line;
-    int lineno = 0;
-    while (std::getline(in, line)) {
-        ++lineno;
-        if (line.empty() || line[0] == '#') continue;
-        std::vector<std::string> cells = splitCsvLine(line);
-        if (t.header.empty()) {
-            t.header = cells;
-            continue;
-        }
-        if (cells.size() != t.header.size())
-            throw InputError(path + ":" + std::to_string(lineno) + ": " + std::to_string(cells.size()) +
-                             " cells, the header has " + std::to_string(t.header.size()));
-        std::vector<double> row;
-        for (const auto& c : cells) {
-            char* end = nullptr;
-            const double v = c.empty() ? NAN : std::strtod(c.c_str(), &end);
-            row.push_back(c.empty() || (end && *end == '\0') ? v : NAN);
-        }
-        t.rows.push_back(row);
-        t.text.push_back(cells);
-    }
-    if (t.header.empty()) throw InputError(path + ": no header row");
-    return t;
-}
-
 std::vector<SweepRow> sweepRows(const std::vector<CsvTable>& tables) {
     const CsvTable* fresh_table = nullptr;
     std::size_t fresh_row = 0;
@@ -95,7 +40,7 @@ std::vector<SweepRow> sweepRows(const std::vector<CsvTable>& tables) {
     auto val = [](const CsvTable& t, std::size_t r, const char* name) {
         const int c = t.column(name);
         if (c < 0) throw InputError(std::string("sweep: stages.csv lacks column ") + name);
-        return t.rows[r][static_cast<std::size_t>(c)];
+        return t.number(r, c);
     };
     const double m0 = val(*fresh_table, fresh_row, "mass_kg"), a0 = val(*fresh_table, fresh_row, "area_m2");
     const double d0 = val(*fresh_table, fresh_row, "d_eq_m"), f0 = val(*fresh_table, fresh_row, "d_feret_m");

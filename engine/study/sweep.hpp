@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/csv_table.hpp"
+
 namespace cellsim {
 
 // One state, as read from a stages.csv row (named columns) and normalised by the fresh row.
@@ -17,17 +19,9 @@ struct SweepRow {
 // Columns of figure4.csv, in order.
 const std::vector<std::string>& sweepColumns();
 
-// A CSV table with a header row; '#' lines are comments; an empty cell is NaN.
-struct CsvTable {
-    std::vector<std::string> header;
-    std::vector<std::vector<double>> rows;
-    std::vector<std::vector<std::string>> text;  // the raw cells (labels)
-    int column(const std::string& name) const;   // -1 when absent
-};
-CsvTable readCsv(const std::string& path);  // throws InputError naming the file and line
-
 // The sweep rows from stages.csv tables: rows whose `sweep_state` column is 1, normalised by the row whose
 // `fresh_reference` column is 1 (looked up across all the tables: a per-case sweep has it in one of them).
+// A cell of a used column that is not a number is an InputError naming the file, line and column.
 std::vector<SweepRow> sweepRows(const std::vector<CsvTable>& stage_tables);
 
 struct LineFit {
