@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 
 extern char** environ;
 
@@ -32,6 +33,18 @@ int runProgram(const std::vector<std::string>& argv, const std::filesystem::path
     while (::waitpid(pid, &status, 0) < 0)
         if (errno != EINTR) return -1;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool plotWithGnuplot(const std::string& command, const std::filesystem::path& folder, const std::string& script,
+                     const std::string& png) {
+    const std::filesystem::path log = folder / "gnuplot.log";
+    if (runProgram({"gnuplot", script}, folder, log) == 0) {
+        std::printf("wrote %s\n", (folder / png).c_str());
+        return true;
+    }
+    std::fprintf(stderr, "%s: gnuplot failed or is missing (see %s); the CSV and script are written\n", command.c_str(),
+                 log.c_str());
+    return false;
 }
 
 }  // namespace cellsim::app

@@ -12,4 +12,10 @@ namespace cellsim::app {
 // started or was killed by a signal.
 int runProgram(const std::vector<std::string>& argv, const std::filesystem::path& cwd, const std::filesystem::path& log);
 
+// gnuplot on `script` in `folder`, its output in folder/gnuplot.log: says "wrote folder/PNG" on stdout, or on
+// stderr "COMMAND: gnuplot failed or is missing (see LOG); the CSV and script are written". Returns whether it
+// drew.
+bool plotWithGnuplot(const std::string& command, const std::filesystem::path& folder, const std::string& script,
+                     const std::string& png);
+
 }  // namespace cellsim::app

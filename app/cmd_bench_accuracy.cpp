@@ -56,9 +56,7 @@ int benchAccuracy(bool quick, const std::string& out_dir) {
     writeFileAtomic((out / "accuracy.csv").string(), accuracyCsv(results, dried));
     writeFileAtomic((out / "pareto.gp").string(), paretoGnuplotScript(accuracyParetoChart(results, dried)));
     std::printf("wrote %s\nwrote %s\n", (out / "accuracy.csv").c_str(), (out / "pareto.gp").c_str());
-    if (runProgram({"gnuplot", "pareto.gp"}, out, out / "gnuplot.log") == 0) std::printf("wrote %s\n", (out / "pareto.png").c_str());
-    else std::fprintf(stderr, "bench: gnuplot failed or is missing (see %s); the CSV and script are written\n",
-                      (out / "gnuplot.log").c_str());
+    plotWithGnuplot("bench", out, "pareto.gp", "pareto.png");
     printTable(results, fits);
     std::printf("%zu runs in %.1f s wall\n", results.size(), wall_s);
     // Exit status 3 when a run went unstable (a run that is only slow to settle is reported, not failed).

@@ -80,10 +80,7 @@ int compress(const CompressArgs& a) {
     writeFileAtomic((out / "compression.gp").string(), gnuplotScript(study, height_m));
     std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "compression.csv").c_str(), (out / "stages.csv").c_str(),
                 (out / "compression.gp").c_str());
-    if (runProgram({"gnuplot", "compression.gp"}, out, out / "gnuplot.log") == 0)
-        std::printf("wrote %s\n", (out / "compression.png").c_str());
-    else std::fprintf(stderr, "compress: gnuplot failed or is missing (see %s); the CSV and script are written\n",
-                      (out / "gnuplot.log").c_str());
+    plotWithGnuplot("compress", out, "compression.gp", "compression.png");
     // Per level: the force at 10, 20, 30, 40 % strain while loading.
     std::printf("\n%-14s %7s %10s %10s %10s %10s %10s\n", "level", "X/X0", "d0_um", "F10%_mN", "F20%_mN", "F30%_mN",
                 "F40%_mN");

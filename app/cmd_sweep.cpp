@@ -173,10 +173,7 @@ int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::pa
     writeFileAtomic((out / "figure4.gp").string(), gnuplotScript(refs));
     std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "figure4.csv").c_str(), (out / "fits.csv").c_str(),
                 (out / "figure4.gp").c_str());
-    if (runProgram({"gnuplot", "figure4.gp"}, out, out / "gnuplot.log") == 0)
-        std::printf("wrote %s\n", (out / "figure4.png").c_str());
-    else std::fprintf(stderr, "sweep: gnuplot failed or is missing (see %s); the CSV and script are written\n",
-                      (out / "gnuplot.log").c_str());
+    plotWithGnuplot("sweep", out, "figure4.gp", "figure4.png");
 #ifdef CELLSIM_HAVE_RENDER
     if (scene) statesPicture(sweepStateScenes(*scene), out, rows);
 #else

@@ -11,7 +11,7 @@ target_include_directories(cellsim_snapshot INTERFACE ${PROJECT_SOURCE_DIR})
 # the CSV reader.
 add_library(cellsim_core STATIC
   core/atomic_file.cpp core/csv_table.cpp core/diagnostics.cpp core/geometry.cpp core/kernel.cpp core/param.cpp
-  core/rim_pressure.cpp core/shape_metrics.cpp core/turgor.cpp core/water_potential.cpp core/worker_pool.cpp core/world.cpp
+  core/rim_pressure.cpp core/shape_metrics.cpp core/text_format.cpp core/turgor.cpp core/water_potential.cpp core/worker_pool.cpp core/world.cpp
   core/world_state.cpp)
 target_include_directories(cellsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cellsim_core PUBLIC Eigen3::Eigen Threads::Threads)

@@ -27,13 +27,6 @@ World twoBeads(double y0_m) {
     return w;
 }
 
-void clearForces(World& w) {
-    std::fill(w.wall.fx.begin(), w.wall.fx.end(), 0.0);
-    std::fill(w.wall.fy.begin(), w.wall.fy.end(), 0.0);
-    std::fill(w.fluid.fx.begin(), w.fluid.fx.end(), 0.0);
-    std::fill(w.fluid.fy.begin(), w.fluid.fy.end(), 0.0);
-}
-
 double lj(double s) { return std::pow(s, -12) - std::pow(s, -4); }
 }  // namespace
 

@@ -31,13 +31,6 @@ World squareRing(double side_m, double rest_m) {
     return w;
 }
 
-void clearForces(World& w) {
-    std::fill(w.wall.fx.begin(), w.wall.fx.end(), 0.0);
-    std::fill(w.wall.fy.begin(), w.wall.fy.end(), 0.0);
-    std::fill(w.fluid.fx.begin(), w.fluid.fx.end(), 0.0);
-    std::fill(w.fluid.fy.begin(), w.fluid.fy.end(), 0.0);
-}
-
 }  // namespace
 
 TEST_CASE("wall_spring: neo-Hookean tension in stretch, linear k_s in compression, forces along the bonds") {

@@ -2,6 +2,7 @@
 // Small hand-made worlds and effect construction for unit tests.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -53,6 +54,14 @@ inline void resizeFluid(World& w, std::size_t n, double mass_kg, double rho_kg_m
     f.rho_pred.assign(n, rho_kg_m3);
     f.mass.assign(n, mass_kg);
     f.near_wall.assign(n, 0);
+}
+
+// Zero forces on the wall beads and the fluid particles, as the stepper does before the force phase.
+inline void clearForces(World& w) {
+    std::fill(w.wall.fx.begin(), w.wall.fx.end(), 0.0);
+    std::fill(w.wall.fy.begin(), w.wall.fy.end(), 0.0);
+    std::fill(w.fluid.fx.begin(), w.fluid.fx.end(), 0.0);
+    std::fill(w.fluid.fy.begin(), w.fluid.fy.end(), 0.0);
 }
 
 // All fluid pairs within 2h, with kernel values (what NeighbourSearch provides, computed by brute force).

@@ -2,11 +2,11 @@
 
 #include <imgui.h>
 
-#include <cstdarg>
 #include <cstdio>
 #include <string>
 
 #include "app/gui/gui_style.hpp"
+#include "engine/core/text_format.hpp"
 
 namespace cellsim::app::gui {
 namespace {
@@ -34,16 +34,6 @@ void flowText(const std::string& text, float gap) {
     ImGui::SameLine(0.0f, gap);
     if (ImGui::GetCursorPosX() + ImGui::CalcTextSize(text.c_str()).x > right) ImGui::NewLine();
     ImGui::TextUnformatted(text.c_str());
-}
-
-std::string printed(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string printed(const char* format, ...) {
-    char text[256];
-    va_list args;
-    va_start(args, format);
-    std::vsnprintf(text, sizeof text, format, args);
-    va_end(args);
-    return text;
 }
 
 void healthLight(const EngineFrame& f) {
@@ -128,13 +118,13 @@ void drawStatus(const EngineFrame& f, double ui_frames_per_second, bool recordin
     healthLight(f);
     const double margin = f.budget.margin();
     ImGui::PushStyleColor(ImGuiCol_Text, margin < 1.0 ? ImGui::GetColorU32(ImGuiCol_Text) : kFailedColour);
-    flowText(printed("dt %s · limit %s · margin %.2f", seconds(f.budget.dt_s).c_str(),
+    flowText(formatted("dt %s · limit %s · margin %.2f", seconds(f.budget.dt_s).c_str(),
                      seconds(f.budget.limit_s).c_str(), margin),
              gap);
     ImGui::PopStyleColor();
     tooltip("Time step dt against the largest stable step (binding: " + f.budget.binding +
             "). The margin dt/limit must stay below 1; sliders that would push it past 1 are clamped.");
-    flowText(printed("water balance %.1e", f.water_balance_rel), gap);
+    flowText(formatted("water balance %.1e", f.water_balance_rel), gap);
     tooltip("|M − M(0) − ∫ flux dt| / M: water the transport lost or made up. Should stay near 1e-12.");
     if (!f.healthy) {
         ImGui::PushStyleColor(ImGuiCol_Text, kFailedColour);
@@ -143,11 +133,11 @@ void drawStatus(const EngineFrame& f, double ui_frames_per_second, bool recordin
     }
 
     costBar(f);
-    flowText(printed("%.0f steps/s · %.0f fps", f.steps_per_second, ui_frames_per_second), gap);
+    flowText(formatted("%.0f steps/s · %.0f fps", f.steps_per_second, ui_frames_per_second), gap);
     tooltip("Engine time steps per wall-clock second (on its own thread), and pictures per second of this window.");
     if (recording) {
         ImGui::PushStyleColor(ImGuiCol_Text, kFailedColour);
-        flowText(printed("● REC %d frames", recorded_frames), gap);
+        flowText(formatted("● REC %d frames", recorded_frames), gap);
         ImGui::PopStyleColor();
     }
     costLegend(f);

@@ -2,28 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 #include <numbers>
 #include <regex>
 #include <sstream>
 
 #include "engine/core/kernel.hpp"
+#include "engine/core/text_format.hpp"
 #include "engine/step/simulation.hpp"
 
 namespace cellsim {
 
 namespace {
-
-std::string fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string fmt(const char* format, ...) {
-    char buf[512];
-    va_list args;
-    va_start(args, format);
-    std::vsnprintf(buf, sizeof buf, format, args);
-    va_end(args);
-    return buf;
-}
 
 // Radius of the circle of the wall polygon's area, R = sqrt(A/pi) (MODEL §3.4).
 double meanRadius(const Measurements& m) { return std::sqrt(m.area_m2 / std::numbers::pi); }
@@ -92,21 +81,21 @@ std::string validationPage(const ValidationRun& fresh, const ValidationRun& hoop
     o << "## Fresh cell (MODEL §4.1): `cellsim run --scene fresh_cell --steady --out out/fresh`\n\n"
          "| quantity | measured | reference | test tolerance |\n"
          "|---|---|---|---|\n";
-    o << fmt("| interior turgor P_T | %.3f kPa | −Π = %.0f kPa | ±1 %% |\n", m.turgor_Pa / 1e3, p_ref / 1e3);
-    o << fmt("| Young–Laplace ⟨T⟩/(R̄H) | %.1f kPa (P_YL/P_T = %.3f) | P_T | ±3 %% (MODEL §0.4 P2 scatter) |\n",
+    o << formatted("| interior turgor P_T | %.3f kPa | −Π = %.0f kPa | ±1 %% |\n", m.turgor_Pa / 1e3, p_ref / 1e3);
+    o << formatted("| Young–Laplace ⟨T⟩/(R̄H) | %.1f kPa (P_YL/P_T = %.3f) | P_T | ±3 %% (MODEL §0.4 P2 scatter) |\n",
              m.young_laplace_Pa / 1e3, m.young_laplace_Pa / m.turgor_Pa);
-    o << fmt("| hoop strain (wall length / rest length − 1) | %.3f %% | %.4f %% (neo-Hookean, below); MODEL 1.17 %% "
+    o << formatted("| hoop strain (wall length / rest length − 1) | %.3f %% | %.4f %% (neo-Hookean, below); MODEL 1.17 %% "
              "| 1.17 ± 0.1 %%, and ±3 %% of %.4f %% |\n",
              100 * m.hoop_strain, 100 * neo, 100 * neo);
-    o << fmt("| mean element tension ⟨T⟩ | %.3f mN | P_T R̄ H = %.3f mN | — |\n", m.mean_tension_N * 1e3, prh * 1e3);
-    o << fmt("| all-particle mean pressure | %.1f kPa (%+.0f %%) | — | reported only, MODEL §0.4 P1 |\n",
+    o << formatted("| mean element tension ⟨T⟩ | %.3f mN | P_T R̄ H = %.3f mN | — |\n", m.mean_tension_N * 1e3, prh * 1e3);
+    o << formatted("| all-particle mean pressure | %.1f kPa (%+.0f %%) | — | reported only, MODEL §0.4 P1 |\n",
              m.turgor_all_Pa / 1e3, 100 * (m.turgor_all_Pa / m.turgor_Pa - 1));
-    o << fmt("| fresh mass X0 / initial mass | %.3f | 1.145 (MODEL §0.4 P6) | — |\n", m.mass_kg / fresh.initial.mass_kg);
+    o << formatted("| fresh mass X0 / initial mass | %.3f | 1.145 (MODEL §0.4 P6) | — |\n", m.mass_kg / fresh.initial.mass_kg);
     o << "| water balance \\|ΔM − ∫flux dt\\|/M, largest over the run | "
-      << (fresh.max_water_balance < 1e-12 ? std::string("< 1e-12") : fmt("%.1e", fresh.max_water_balance))
+      << (fresh.max_water_balance < 1e-12 ? std::string("< 1e-12") : formatted("%.1e", fresh.max_water_balance))
       << " | 0 | ≤ 1e-9 |\n";
-    o << fmt("| fluid particles outside the wall, largest over the run | %d | 0 | 0 |\n", fresh.max_fluid_outside);
-    o << fmt("| steps / simulated time to steady (§6.3) | %llu / %.1f µs%s | — | — |\n\n",
+    o << formatted("| fluid particles outside the wall, largest over the run | %d | 0 | 0 |\n", fresh.max_fluid_outside);
+    o << formatted("| steps / simulated time to steady (§6.3) | %llu / %.1f µs%s | — | — |\n\n",
              static_cast<unsigned long long>(fresh.steps), fresh.simulated_s * 1e6,
              fs.steady ? "" : " (stage time limit, not steady)");
     o << "Turgor is the volume-weighted mean pressure of the *interior* particles (no wall or virtual bead within\n"
@@ -128,38 +117,38 @@ std::string validationPage(const ValidationRun& fresh, const ValidationRun& hoop
         sxx += x * x;
         sxy += x * y;
         all_steady = all_steady && s.steady;
-        o << fmt("| −%.0f | %.3f | %.4f | %.4f %% | %.1f µs%s |\n", -e.osmotic_Pa / 1e3, e.turgor_Pa / 1e3, y / x,
+        o << formatted("| −%.0f | %.3f | %.4f | %.4f %% | %.1f µs%s |\n", -e.osmotic_Pa / 1e3, e.turgor_Pa / 1e3, y / x,
                  100 * e.hoop_strain, (s.end_s - s.start_s) * 1e6, s.steady ? "" : " (time limit)");
     }
     const double n = static_cast<double>(hoop.stages.size());
     const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    o << fmt("\nLeast-squares slope of ⟨T⟩ against P_T R̄ H: **%.4f** (through the origin %.4f); test bound 1 ± 3 %%.\n",
+    o << formatted("\nLeast-squares slope of ⟨T⟩ against P_T R̄ H: **%.4f** (through the origin %.4f); test bound 1 ± 3 %%.\n",
              slope, sxy / sxx);
     o << (all_steady ? "Every level met the §6.3 steady test (settling damping on).\n\n"
                      : "Not every level met the §6.3 steady test (marked).\n\n");
 
     const double hoop_last = hoop.stages.back().end.hoop_strain;
-    o << fmt("## Why the hoop strain is %.2f %%, not 1.17 %%\n\n", 100 * neo);
-    o << fmt("MODEL §7.1 quotes 1.17 %%, which is the *linear* small-strain value: P R0/(4 G t_w) = %.0f kPa × %.0f µm /\n"
+    o << formatted("## Why the hoop strain is %.2f %%, not 1.17 %%\n\n", 100 * neo);
+    o << formatted("MODEL §7.1 quotes 1.17 %%, which is the *linear* small-strain value: P R0/(4 G t_w) = %.0f kPa × %.0f µm /\n"
              "(4 × %.0f MPa × %.0f µm) = %.3f %%. The wall law the MODEL recommends and the engine uses is the "
              "neo-Hookean\n",
              p_ref / 1e3, r0 * 1e6, g / 1e6, t_w * 1e6, 100 * linear);
     o << "plane-strain tension T = G t_w H (λ − λ⁻³) (MODEL §2.1), and the hoop tension of the inflated ring is\n"
          "T = P R H with the *current* radius R = λ R0. Solving G t_w (λ − λ⁻³) = P R0 λ gives\n";
-    o << fmt("λ = (1 − P R0/(G t_w))^(−1/4), a strain of **%.4f %%** at %.0f kPa: the neo-Hookean tangent softens "
+    o << formatted("λ = (1 − P R0/(G t_w))^(−1/4), a strain of **%.4f %%** at %.0f kPa: the neo-Hookean tangent softens "
              "slightly\n",
              100 * neo, p_ref / 1e3);
-    o << fmt("with stretch (dT/dλ ∝ 1 + 3λ⁻⁴ < 4) and the load grows with R. The measured %.3f %% (hoop series at "
+    o << formatted("with stretch (dT/dλ ∝ 1 + 3λ⁻⁴ < 4) and the load grows with R. The measured %.3f %% (hoop series at "
              "%.0f kPa)\n",
              100 * hoop_last, -hoop.stages.back().end.osmotic_Pa / 1e3);
-    o << fmt("and %.3f %% (fresh cell) agree with it to %.1f %% and %.1f %%, within the ±2 %% edge-settling scatter "
+    o << formatted("and %.3f %% (fresh cell) agree with it to %.1f %% and %.1f %%, within the ±2 %% edge-settling scatter "
              "of\n",
              100 * m.hoop_strain, 100 * std::abs(hoop_last / neo - 1), 100 * std::abs(m.hoop_strain / neo - 1));
     o << "MODEL §0.4 P2. The tests assert both 1.17 ± 0.1 % and the neo-Hookean value; the prototype's 1.169 %\n"
          "(MODEL §0.4 P1) is consistent with a linear spring.\n\n";
 
     o << "## Kernels, effects, conservation\n\n";
-    o << fmt("- Lattice first moment Σ V_b x_b ∂W/∂x_a (MODEL §2.8; 1 for an exact gradient) at h = 1.2Δ: quartic "
+    o << formatted("- Lattice first moment Σ V_b x_b ∂W/∂x_a (MODEL §2.8; 1 for an exact gradient) at h = 1.2Δ: quartic "
              "%.3f,\n  cubic spline %.3f, Wendland C2 %.3f; at h = 3Δ: %.4f, %.4f, %.4f (tested: within 0.3 %% of 1 "
              "at 3Δ).\n",
              latticeFirstMoment(KernelType::Quartic, 1.2), latticeFirstMoment(KernelType::CubicSpline, 1.2),
