@@ -45,6 +45,15 @@ int runScene(const RunArgs& a) {
     if (!a.save_state.empty()) requireOutputFilePath(a.save_state, "--save-state");
     Scene scene = loadScene(resolveScene(a.scene));
     if (!a.preset.empty()) applyPreset(scene, a.preset);
+    if (!a.load_state.empty()) {
+        // A state of a per-case sweep continues with its own state's scene, as the sweep ran it.
+        const std::optional<SceneRecord> saved = readStateSceneRecord(a.load_state);
+        if (saved && saved->state_index >= 0 && static_cast<std::size_t>(saved->state_index) < scene.states.size()) {
+            scene = sceneForState(scene, static_cast<std::size_t>(saved->state_index));
+            std::fprintf(stderr, "note: %s is of sweep state %d ('%s'): loaded with that state's parameters\n",
+                         a.load_state.c_str(), saved->state_index + 1, scene.stages.back().label.c_str());
+        }
+    }
     for (const auto& p : a.params) applyOverride(scene, p);
     if (!scene.preset.empty())
         std::fprintf(stderr, "preset %s: %s\n", scene.preset.c_str(), presetExpectation(requirePreset(scene.preset)).c_str());
@@ -55,7 +64,7 @@ int runScene(const RunArgs& a) {
     Runner runner(std::move(scene), SimulationOptions{a.allow_unstable_dt});
     if (!a.load_state.empty()) {
         runner.load(a.load_state);
-        applySceneOverState(runner, wanted, a.params);
+        applySceneOverState(runner, wanted, a.params, a.load_state);
     }
     Simulation& sim = runner.sim();
     const RunTarget target{a.until_s, a.steady};

@@ -117,15 +117,8 @@ std::vector<Scene> stateScenes(const Scene& scene) {
         out.push_back(scene);
         return out;
     }
-    for (std::size_t j = 0; j < scene.states.size(); ++j) {
-        Scene s = sceneForState(scene, j);
-        // In a per-case sweep each run's last stage is its state; the reference case marks its own.
-        for (auto& st : s.stages) st.sweep_state = st.fresh_reference = false;
-        s.stages.back().sweep_state = true;
-        s.stages.back().label = scene.states[j].label;
-        s.stages.back().fresh_reference = scene.states[j].fresh_reference;
-        out.push_back(std::move(s));
-    }
+    // In a per-case sweep each run's last stage is its state; the reference case marks its own.
+    for (std::size_t j = 0; j < scene.states.size(); ++j) out.push_back(sceneForState(scene, j));
     return out;
 }
 

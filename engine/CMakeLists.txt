@@ -37,7 +37,8 @@ target_link_libraries(cellsim_step PUBLIC cellsim_scene cellsim_snapshot)
 
 # A run: protocol stages, steady state, health monitors, state files, branched sweep holds.
 add_library(cellsim_run STATIC
-  run/branched_sweep.cpp run/health.cpp run/protocol.cpp run/runner.cpp run/state_file.cpp run/steady_state.cpp)
+  run/branched_sweep.cpp run/health.cpp run/protocol.cpp run/runner.cpp run/scene_record.cpp run/state_file.cpp
+  run/steady_state.cpp)
 target_link_libraries(cellsim_run PUBLIC cellsim_step)
 
 # What a run writes: time series, stage tables, summaries, VTK.

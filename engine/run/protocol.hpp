@@ -50,6 +50,7 @@ public:
 
     // The current stage has started and its ramp (if any) is complete: the steady test is running.
     bool holding() const;
+    bool stageStarted() const { return stage_started_; }  // the current stage's changes have begun
     double stageWallSeconds() const;  // wall-clock time since the current stage began here [s]
     // End the current stage now, recorded as not steady (a branch of the run holds it to its end instead).
     void endStageNow() { endStage(false); }

@@ -26,9 +26,10 @@ std::uint64_t RunTarget::stepsLeft(const Simulation& sim) const {
 Runner::Runner(Scene scene, SimulationOptions options)
     : sim_(std::move(scene), options), protocol_(sim_), allow_unstable_dt_(options.allow_unstable_dt),
       limits_(HealthLimits::fromTable(sim_.scene().table("health"),
-                                      std::sqrt(sim_.world().bulk_modulus_Pa / sim_.world().rest_density_kg_m3))) {
+                                      std::sqrt(sim_.world().bulk_modulus_Pa / sim_.world().rest_density_kg_m3))),
+      scene_record_(sceneRecordText(sim_.scene())) {
     last_ = sim_.measure();
-    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_));
+    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_), &scene_record_);
 }
 
 void Runner::load(const std::string& path) {
@@ -38,14 +39,14 @@ void Runner::load(const std::string& path) {
 }
 
 void Runner::loadBytes(std::vector<std::uint8_t> bytes, const std::string& path) {
-    loadStateBytes(std::move(bytes), path, sim_, protocol_, record_);
+    saved_scene_ = loadStateBytes(std::move(bytes), path, sim_, protocol_, record_);
     afterLoad(path);
 }
 
-std::vector<std::uint8_t> Runner::capture() { return captureState(sim_, protocol_, record_); }
+std::vector<std::uint8_t> Runner::capture() { return captureState(sim_, protocol_, record_, {}, &scene_record_); }
 
 void Runner::loadCapture(std::vector<std::uint8_t> payload, const std::string& source) {
-    loadStatePayload(std::move(payload), source, sim_, protocol_, record_);
+    saved_scene_ = loadStatePayload(std::move(payload), source, sim_, protocol_, record_);
     afterLoad(source);
 }
 
@@ -55,7 +56,7 @@ void Runner::afterLoad(const std::string& path) {
         throw InputError(path + ": the saved time step " + std::to_string(b.dt_s) + " s exceeds the stability limit " +
                          std::to_string(b.limit_s) + " s (" + b.binding + ")");
     last_ = sim_.measure();
-    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_));
+    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_), &scene_record_);
 }
 
 Snapshot Runner::snapshot() const {
@@ -77,11 +78,11 @@ Snapshot Runner::snapshot() const {
 std::string Runner::setParameter(const std::string& table, const std::string& key, double value) {
     std::string note = sim_.setParameter(table, key, value);
     last_ = sim_.measure();
-    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_));
+    if (keep_last_good_) last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_), &scene_record_);
     return note;
 }
 
-void Runner::save(const std::string& path) { saveState(path, sim_, protocol_, record_); }
+void Runner::save(const std::string& path) { saveState(path, sim_, protocol_, record_, &scene_record_); }
 
 bool Runner::advance(const RunTarget& target) {
     if (!failure_.ok || target.reached(sim_, protocol_)) return false;
@@ -126,7 +127,7 @@ bool Runner::advance(const RunTarget& target) {
     }
     last_ = m;
     if (keep_last_good_ && on_grid)
-        last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_));
+        last_good_ = captureState(sim_, protocol_, record_, std::move(last_good_), &scene_record_);
     return !target.reached(sim_, protocol_);
 }
 

@@ -3,10 +3,12 @@
 // engine thread and the tests. It advances one measurement at a time, checks health at each, and keeps the
 // last good state so a run that goes unstable can stop with a diagnosis and save what it had.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "engine/run/health.hpp"
 #include "engine/run/protocol.hpp"
+#include "engine/run/scene_record.hpp"
 #include "engine/step/simulation.hpp"
 
 namespace cellsim {
@@ -42,6 +44,8 @@ public:
     void load(const std::string& path);
     void loadBytes(std::vector<std::uint8_t> bytes, const std::string& source);  // a state file's bytes
     void save(const std::string& path);
+    // After a load: the record of the scene the state was saved from (none from a format 4 state file).
+    const std::optional<SceneRecord>& savedScene() const { return saved_scene_; }
     // A live parameter change (Simulation::setParameter: clamped, the note returned) between two intervals; the
     // newest measurement and the last good state then include it.
     std::string setParameter(const std::string& table, const std::string& key, double value);
@@ -57,11 +61,13 @@ private:
     Protocol protocol_;
     bool allow_unstable_dt_;
     HealthLimits limits_;
+    std::string scene_record_;  // sceneRecordText of the scene, made once: the scene of a run does not change
     HealthRecord record_;
     HealthReport failure_;
     Measurements last_;
     bool keep_last_good_ = true;
     std::vector<std::uint8_t> last_good_;
+    std::optional<SceneRecord> saved_scene_;
 };
 
 }  // namespace cellsim

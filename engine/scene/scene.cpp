@@ -351,6 +351,13 @@ Scene sceneForState(const Scene& scene, std::size_t index) {
         set.setNumber(set.indexOf(c.key), c.value);
     }
     s.states.clear();
+    s.state_index = static_cast<int>(index);
+    for (auto& st : s.stages) st.sweep_state = st.fresh_reference = false;
+    if (!s.stages.empty()) {
+        s.stages.back().sweep_state = true;
+        s.stages.back().label = scene.states[index].label;
+        s.stages.back().fresh_reference = scene.states[index].fresh_reference;
+    }
     return s;
 }
 

@@ -41,6 +41,7 @@ struct Scene {
     std::map<std::string, ParamSet> tables;  // core tables and one per listed effect
     std::vector<Stage> stages;
     std::vector<SweepState> states;   // [[state]] tables: per-case sweeps; empty for one continuous protocol
+    int state_index = -1;             // the [[state]] this scene was made for (sceneForState); -1 = the file's own
     std::map<std::string, int> key_lines;  // "table.key" -> its line in the file (for messages); absent if not set there
     static constexpr int kFromOverride = -1;  // ... or set by --param
 
@@ -61,7 +62,8 @@ Scene parseScene(const std::string& toml_text, const std::string& source_name);
 // Apply a "table.key=value" override (the --param flag). Throws InputError.
 void applyOverride(Scene& scene, const std::string& assignment);
 
-// The scene of sweep state `index` (its changes applied, the state list cleared). Throws InputError.
+// The scene that sweep state `index` runs: its changes applied, the state list cleared, its last stage the
+// state (its label and fresh-reference mark, no other stage a sweep state or the reference). Throws InputError.
 Scene sceneForState(const Scene& scene, std::size_t index);
 
 // Parse a textual value for a spec ("1e-6", "true", "van_t_hoff"); throws InputError with `where` in it.

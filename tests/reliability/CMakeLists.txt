@@ -10,7 +10,8 @@ add_test(NAME "scene mutation fuzz: no signal, no hang, exit 2 writes nothing, e
 add_executable(cli_reliability_tests ${PROJECT_SOURCE_DIR}/tests/test_main.cpp test_cli_reliability.cpp)
 target_link_libraries(cli_reliability_tests PRIVATE cellsim_engine doctest::doctest)
 target_compile_definitions(cli_reliability_tests PRIVATE
-  CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
+  CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" CELLSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
 add_dependencies(cli_reliability_tests cellsim)
 doctest_discover_tests(cli_reliability_tests)
 
