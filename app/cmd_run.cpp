@@ -14,6 +14,7 @@
 #include "app/state_overrides.hpp"
 #include "app/progress.hpp"
 #include "app/scene_paths.hpp"
+#include "engine/core/cell_view.hpp"
 #include "engine/core/input_error.hpp"
 #include "engine/output/run_outputs.hpp"
 #include "engine/output/vtk_writer.hpp"
@@ -66,7 +67,7 @@ int runScene(const RunArgs& a) {
 
     if (a.check_only) return checkedOnly("run");
     OutputFolder folder(a.out, "run");
-    folder.clear({"timeseries.csv", "stages.csv", "summary.json", "last_good.state"});
+    folder.clear({"timeseries.csv", "cells.csv", "stages.csv", "summary.json", "last_good.state"});
     folder.clearMatching("cellsim", {".pvd", ".vtp"});
     const fs::path out(a.out);
 
@@ -76,6 +77,12 @@ int runScene(const RunArgs& a) {
                  budget.limit_s, budget.binding.c_str());
 
     TimeseriesWriter timeseries((out / "timeseries.csv").string());
+    std::unique_ptr<CellsWriter> cells;  // a tissue's cells, one row each per timeseries row
+    if (isTissue(sim.world())) cells = std::make_unique<CellsWriter>((out / "cells.csv").string());
+    auto writeRow = [&](const Measurements& m) {
+        timeseries.write(m);
+        if (cells) cells->write(sim.world());
+    };
     std::unique_ptr<VtkSeries> vtk;  // ParaView output, scheduled by simulated time like the rows
     double next_vtk = 0;
     if (a.vtk_every_s > 0) {
@@ -84,7 +91,7 @@ int runScene(const RunArgs& a) {
         next_vtk = (std::floor(sim.world().time_s / a.vtk_every_s + 1e-9) + 1) * a.vtk_every_s;
     }
     const double interval = sim.scene().table("output").real("timeseries_interval_s");
-    timeseries.write(runner.last());
+    writeRow(runner.last());
     // Rows fall on multiples of the interval since the scene began (also after --load-state).
     double next_row = interval > 0 ? (std::floor(sim.world().time_s / interval + 1e-9) + 1) * interval : 0;
     Progress progress("cellsim run " + sim.scene().name);
@@ -92,7 +99,7 @@ int runScene(const RunArgs& a) {
     while (runner.advance(target)) {
         const Measurements& m = runner.last();
         if (m.time_s >= next_row * (1 - 1e-9)) {
-            timeseries.write(m);
+            writeRow(m);
             next_row += interval;
         }
         if (vtk && m.time_s >= next_vtk * (1 - 1e-9)) {
@@ -111,14 +118,16 @@ int runScene(const RunArgs& a) {
     }
     progress.finish();
     const Measurements& m = runner.last();
-    timeseries.write(m);
+    writeRow(m);
     if (vtk && runner.healthy() && m.time_s >= next_vtk * (1 - 1e-9)) vtk->write(runner.snapshot());
     timeseries.commit();
+    if (cells) cells->commit();
 
     RunInfo info;
     info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     int status = 0;
     std::vector<std::string> written = {(out / "timeseries.csv").string()};
+    if (cells) written.push_back((out / "cells.csv").string());
     if (vtk) written.push_back(vtk->collection().path() + " (and the .vtp files it lists)");
     if (!runner.healthy()) {
         // Stop with a diagnosis and keep the last good state; nothing non-finite is written out.

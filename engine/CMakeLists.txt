@@ -9,7 +9,7 @@ target_include_directories(cellsim_snapshot INTERFACE ${PROJECT_SOURCE_DIR})
 
 # World state, kernels, geometry and measurements, water potential, parameters, the worker pool, atomic files.
 add_library(cellsim_core STATIC
-  core/atomic_file.cpp core/diagnostics.cpp core/geometry.cpp core/kernel.cpp core/param.cpp
+  core/atomic_file.cpp core/cell_view.cpp core/diagnostics.cpp core/geometry.cpp core/kernel.cpp core/param.cpp
   core/rim_pressure.cpp core/shape_metrics.cpp core/turgor.cpp core/water_potential.cpp core/worker_pool.cpp core/world.cpp
   core/world_state.cpp)
 target_include_directories(cellsim_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -23,11 +23,12 @@ add_library(cellsim_effects STATIC
   effects/settling_damping.cpp effects/shepard_density.cpp
   effects/smoothing_rescale.cpp effects/turgor_law.cpp effects/wall_bending.cpp effects/wall_contraction.cpp
   effects/wall_dashpot.cpp effects/wall_fluid_contact.cpp effects/wall_mass_scaling.cpp effects/wall_spring.cpp
-  effects/wall_stiffening.cpp effects/wall_wall_repulsion.cpp effects/xsph.cpp)
+  effects/wall_stiffening.cpp effects/wall_wall_repulsion.cpp effects/xsph.cpp effects/lamella_bonds.cpp)
 target_link_libraries(cellsim_effects PUBLIC cellsim_core)
 
 # Scene files: parsing, the core parameter tables, accuracy presets, the initial state.
-add_library(cellsim_scene STATIC scene/core_tables.cpp scene/dried_recipe.cpp scene/presets.cpp scene/scene.cpp scene/setup.cpp)
+add_library(cellsim_scene STATIC scene/core_tables.cpp scene/dried_recipe.cpp scene/presets.cpp scene/scene.cpp scene/setup.cpp
+    scene/tissue_layout.cpp)
 target_link_libraries(cellsim_scene PUBLIC cellsim_effects tomlplusplus::tomlplusplus)
 
 # One time step: the stepper, the neighbour search, the pair blocks and the fused fluid pair pass.

@@ -16,6 +16,20 @@ struct Snapshot {
     std::vector<double> wall_x_m, wall_y_m;
     std::vector<double> wall_tension_N;   // tension of element k -> k+1 [N], > 0 stretched
     double wall_thickness_m = 6e-6;       // drawn band width [m] (MODEL §1.1 t_w)
+    // A tissue's rings: ring r holds beads wall_ring_start[r] .. wall_ring_start[r + 1] - 1, each closed on
+    // itself (empty: one ring of all the beads).
+    std::vector<std::uint32_t> wall_ring_start;
+    std::size_t wallRings() const { return wall_ring_start.empty() ? 1 : wall_ring_start.size() - 1; }
+    std::size_t wallRingBegin(std::size_t r) const { return wall_ring_start.empty() ? 0 : wall_ring_start[r]; }
+    std::size_t wallRingEnd(std::size_t r) const {
+        return wall_ring_start.empty() ? wall_x_m.size() : wall_ring_start[r + 1];
+    }
+    // The bead bonded after k (its ring's first after its last).
+    std::size_t wallNext(std::size_t k) const {
+        for (std::size_t r = 0; r < wallRings(); ++r)
+            if (k + 1 == wallRingEnd(r)) return wallRingBegin(r);
+        return k + 1;
+    }
 
     // Fluid (SPH) particles.
     std::vector<double> fluid_x_m, fluid_y_m;

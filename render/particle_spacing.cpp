@@ -38,7 +38,7 @@ double particleSpacing_m(const Snapshot& s) {
     if (beads >= 2) {
         double total = 0.0;
         for (std::size_t k = 0; k < beads; ++k) {
-            const std::size_t next = (k + 1) % beads;
+            const std::size_t next = s.wallNext(k) % beads;
             total += std::hypot(s.wall_x_m[next] - s.wall_x_m[k], s.wall_y_m[next] - s.wall_y_m[k]);
         }
         if (total > 0.0) return total / static_cast<double>(beads);

@@ -35,7 +35,11 @@ void appendScene(const Snapshot& s, const RenderOptions& options, const FrameLay
     std::vector<PixelPoint> beads_px(bead_count);
     for (std::size_t k = 0; k < bead_count; ++k) beads_px[k] = view.toPixel(s.wall_x_m[k], s.wall_y_m[k]);
     const float band_px = static_cast<float>(s.wall_thickness_m * view.pixels_per_m);
-    appendWallBand(beads_px, band_px, withAlpha(options.style.wall), out.wall);
+    for (std::size_t r = 0; r < s.wallRings(); ++r) {  // each ring of a tissue closed on itself
+        const auto b = beads_px.begin() + static_cast<std::ptrdiff_t>(std::min(s.wallRingBegin(r), bead_count));
+        const auto e = beads_px.begin() + static_cast<std::ptrdiff_t>(std::min(s.wallRingEnd(r), bead_count));
+        appendWallBand(std::vector<PixelPoint>(b, e), band_px, withAlpha(options.style.wall), out.wall);
+    }
     appendLoadingTools(s, view, out.wall);  // plates or probe pressing the cell, when a scene has them
 
     if (options.show_beads) {

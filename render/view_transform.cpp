@@ -31,7 +31,7 @@ WorldPoint wallCentroid(const Snapshot& s) {
     const double x0 = s.wall_x_m[0], y0 = s.wall_y_m[0];
     double twice_area = 0.0, cx = 0.0, cy = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t next = (k + 1) % n;
+        const std::size_t next = s.wallNext(k) % n;
         const double xa = s.wall_x_m[k] - x0, ya = s.wall_y_m[k] - y0;
         const double xb = s.wall_x_m[next] - x0, yb = s.wall_y_m[next] - y0;
         const double cross = xa * yb - xb * ya;

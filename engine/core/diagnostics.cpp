@@ -4,12 +4,66 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/core/cell_view.hpp"
 #include "engine/core/geometry.hpp"
 #include "engine/core/turgor.hpp"
 
 namespace cellsim {
 
+namespace {
+
+Measurements measureTissue(const World& world) {
+    const std::vector<Measurements> cells = measureCells(world);
+    Measurements m;
+    m.step = world.step;
+    m.time_s = world.time_s;
+    const double n = static_cast<double>(cells.size());
+    m.density_ratio_min = 1e300;
+    m.density_ratio_max = -1e300;
+    for (const Measurements& c : cells) {
+        for (auto [total, value] : {std::pair{&m.turgor_Pa, c.turgor_Pa}, {&m.turgor_all_Pa, c.turgor_all_Pa},
+                                    {&m.young_laplace_Pa, c.young_laplace_Pa}, {&m.mean_tension_N, c.mean_tension_N},
+                                    {&m.hoop_strain, c.hoop_strain}, {&m.area_m2, c.area_m2},
+                                    {&m.perimeter_m, c.perimeter_m}, {&m.hull_perimeter_m, c.hull_perimeter_m},
+                                    {&m.d_eq_m, c.d_eq_m}, {&m.d_feret_m, c.d_feret_m}, {&m.major_m, c.major_m},
+                                    {&m.minor_m, c.minor_m}, {&m.circularity, c.circularity},
+                                    {&m.roundness, c.roundness}, {&m.elongation, c.elongation},
+                                    {&m.compactness, c.compactness}})
+            *total += value / n;
+        m.mass_kg += c.mass_kg;
+        m.kinetic_J += c.kinetic_J;
+        m.max_speed_m_s = std::max(m.max_speed_m_s, c.max_speed_m_s);
+        m.max_bond_stretch = std::max(m.max_bond_stretch, c.max_bond_stretch);
+        m.density_ratio_min = std::min(m.density_ratio_min, c.density_ratio_min);
+        m.density_ratio_max = std::max(m.density_ratio_max, c.density_ratio_max);
+        m.fluid_outside += c.fluid_outside;
+        m.wall_self_intersects = m.wall_self_intersects || c.wall_self_intersects;
+        m.finite = m.finite && c.finite;
+    }
+    m.wall_elastic_J = world.wall_elastic_energy_J;
+    m.osmotic_Pa = world.osmotic_potential_Pa;
+    m.external_Pa = world.external_potential_Pa;
+    m.potential_gap_Pa = world.water_potential_gap_Pa;
+    if (!cells.empty()) m.water_balance_rel = cells.front().water_balance_rel;
+    return m;
+}
+
+}  // namespace
+
+std::vector<Measurements> measureCells(const World& world) {
+    if (!isTissue(world)) return {measure(world)};
+    const double mass = world.fluidMass();
+    const double balance = mass > 0 ? std::abs((mass - world.initial_fluid_mass_kg) - world.integrated_flux_kg) / mass : 0.0;
+    std::vector<Measurements> out;
+    for (std::size_t c = 0; c < world.fluid.cells(); ++c) {
+        out.push_back(measure(cellWorld(world, c)));
+        out.back().water_balance_rel = balance;
+    }
+    return out;
+}
+
 Measurements measure(const World& world) {
+    if (isTissue(world)) return measureTissue(world);
     Measurements m;
     m.step = world.step;
     m.time_s = world.time_s;
@@ -81,7 +135,7 @@ Measurements measure(const World& world) {
 
         double rest = 0, tension = 0;
         for (std::size_t k = 0; k < w.size(); ++k) {
-            const std::size_t k1 = (k + 1 == w.size()) ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             rest += w.rest_length_m[k];
             const double l = std::hypot(w.x[k1] - w.x[k], w.y[k1] - w.y[k]);
             m.max_bond_stretch = std::max(m.max_bond_stretch, l / w.rest_length_m[k]);

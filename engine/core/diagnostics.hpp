@@ -1,4 +1,5 @@
 #pragma once
+#include <vector>
 // Output metrics of one instant (MODEL §6): geometry of the wall outline, turgor, Young-Laplace pressure,
 // mass, energies, water balance, and the health quantities the monitors check.
 #include <cstdint>
@@ -39,6 +40,11 @@ struct Measurements {
     bool finite = true;              // every position, velocity, density is finite
 };
 
+// The cell's measurements; for a tissue (more than one cell) the tissue's: per-cell quantities averaged over
+// the cells (pressures, tension, strains, geometry), extensive ones summed (water, energies, counts), extremes
+// over all cells (speeds, densities, stretch), the water balance of the whole tissue.
 Measurements measure(const World& world);
+// Each cell's own measurements (one entry for a single cell), with the tissue's water balance.
+std::vector<Measurements> measureCells(const World& world);
 
 }  // namespace cellsim

@@ -43,7 +43,7 @@ RimPressure measureRimPressure(const World& world) {
     for (std::size_t a = 0; a < f.size(); ++a) {
         double d = INFINITY;
         for (std::size_t k = 0; k < w.size(); ++k) {
-            const std::size_t k1 = (k + 1 == w.size()) ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             d = std::min(d, distanceToSegment(f.x[a], f.y[a], w.x[k], w.y[k], w.x[k1], w.y[k1]));
         }
         (d < r.smoothing_length_m ? rim : interior).push_back(f.pressure[a]);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "engine/core/cell_view.hpp"
 #include "engine/core/geometry.hpp"
 
 namespace cellsim {
@@ -71,6 +72,7 @@ ShapeMetrics measureShape(const World& world, double r0) {
     const auto& w = world.wall;
     const std::size_t nf = f.size(), nw = w.size();
     if (nf == 0 || nw < 3) return s;
+    if (isTissue(world)) return s;  // a tissue's cells are measured one by one (cellWorld)
     double mass = 0, vol = 0;
     for (std::size_t a = 0; a < nf; ++a) {
         mass += f.mass[a];

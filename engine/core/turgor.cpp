@@ -33,6 +33,13 @@ VolumeSums volumeSums(const World& world) {
     });
 }
 
+VolumeSums volumeTerms(const FluidState& f, std::size_t a) {
+    const double vol = f.mass[a] / f.rho_pred[a];
+    const double interior = f.near_wall.size() == f.size() && !f.near_wall[a] ? 1.0 : 0.0;
+    return {interior * vol * f.pressure[a], interior * vol, vol * f.pressure[a], vol, f.mass[a],
+            f.solid_mass.empty() ? 0.0 : f.solid_mass[a]};
+}
+
 double turgorOf(const VolumeSums& s) {
     if (s.v > 0) return s.pv / s.v;
     return s.v_all > 0 ? s.pv_all / s.v_all : 0.0;
@@ -44,6 +51,12 @@ double interiorTurgor(const World& world) { return turgorOf(volumeSums<false>(wo
 
 TurgorAndWater interiorTurgorAndWaterMass(const World& world) {
     const VolumeSums s = volumeSums<true>(world);
+    return {turgorOf(s), s.mass - s.solid};
+}
+
+TurgorAndWater cellTurgorAndWaterMass(const World& world, std::size_t c) {
+    VolumeSums s;
+    for (std::size_t a = world.fluid.cellBegin(c); a < world.fluid.cellEnd(c); ++a) s = s + volumeTerms(world.fluid, a);
     return {turgorOf(s), s.mass - s.solid};
 }
 

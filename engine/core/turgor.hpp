@@ -14,5 +14,7 @@ struct TurgorAndWater {
 };
 // Both in one pass over the fluid, with the same bits as the two calls (one parallel loop instead of two).
 TurgorAndWater interiorTurgorAndWaterMass(const World& world);
+// The same for cell c of a tissue (its fluid only), summed in particle order on the calling thread.
+TurgorAndWater cellTurgorAndWaterMass(const World& world, std::size_t c);
 
 }  // namespace cellsim

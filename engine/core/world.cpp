@@ -12,6 +12,33 @@ double sumOf(WorkerPool* pool, const std::vector<double>& v) {
 
 }  // namespace
 
+void WallState::setRings(std::vector<std::uint32_t> starts) {
+    ring_start.clear();
+    next_bead.clear();
+    prev_bead.clear();
+    if (starts.size() <= 2) return;  // one ring: the plain wrap-around
+    ring_start = std::move(starts);
+    next_bead.resize(x.size());
+    prev_bead.resize(x.size());
+    for (std::size_t r = 0; r + 1 < ring_start.size(); ++r) {
+        const std::uint32_t b = ring_start[r], e = ring_start[r + 1];
+        for (std::uint32_t k = b; k < e; ++k) {
+            next_bead[k] = k + 1 == e ? b : k + 1;
+            prev_bead[k] = k == b ? e - 1 : k - 1;
+        }
+    }
+}
+
+void FluidState::setCells(std::vector<std::uint32_t> starts) {
+    cell_start.clear();
+    cell.clear();
+    if (starts.size() <= 2) return;
+    cell_start = std::move(starts);
+    cell.resize(x.size());
+    for (std::size_t c = 0; c + 1 < cell_start.size(); ++c)
+        for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) cell[a] = static_cast<std::uint32_t>(c);
+}
+
 double World::fluidMass() const { return sumOf(pool, fluid.mass); }
 
 double World::waterMass() const { return fluidMass() - sumOf(pool, fluid.solid_mass); }

@@ -24,7 +24,23 @@ struct WallState {
     std::vector<double> tension_N;       // tension of element k -> k+1 [N] (written by wall_spring)
     double bead_mass_kg = 0;             // m_w, equal for all beads (MODEL §1.2)
     bool fixed = false;                  // a fixed ring is never moved (fluid_only scene)
+    // A tissue's walls: ring r holds beads ring_start[r] .. ring_start[r + 1] - 1 (empty: one ring of all the
+    // beads, the single cell). Set by setRings, which also fills the neighbour tables; derived from the scene,
+    // so state files do not carry them.
+    std::vector<std::uint32_t> ring_start;
+    std::vector<std::uint32_t> next_bead, prev_bead;  // along each ring (empty with one ring)
     std::size_t size() const { return x.size(); }
+    std::size_t rings() const { return ring_start.empty() ? 1 : ring_start.size() - 1; }
+    std::size_t ringBegin(std::size_t r) const { return ring_start.empty() ? 0 : ring_start[r]; }
+    std::size_t ringEnd(std::size_t r) const { return ring_start.empty() ? x.size() : ring_start[r + 1]; }
+    // The bead after (before) k on its ring: element k joins k and next(k).
+    std::size_t next(std::size_t k) const {
+        return next_bead.empty() ? (k + 1 == x.size() ? 0 : k + 1) : next_bead[k];
+    }
+    std::size_t prev(std::size_t k) const {
+        return prev_bead.empty() ? (k == 0 ? x.size() - 1 : k - 1) : prev_bead[k];
+    }
+    void setRings(std::vector<std::uint32_t> starts);  // starts: first bead of each ring, then N_w
 };
 
 // Massless midpoints of wall segments, slaved to the beads (MODEL §1.3). Virtual bead k sits on element k -> k+1.
@@ -48,7 +64,15 @@ struct FluidState {
     // Dry-matter share of each mass [kg], as the mass of water (rho0) that would fill the same volume; empty
     // when the cell holds only water. Written once by the dry_solids effect; water transport never changes it.
     std::vector<double> solid_mass;
+    // A tissue's fluids: cell c holds particles cell_start[c] .. cell_start[c + 1] - 1 and cell[a] is a's cell
+    // (both empty: one cell). Fluid pairs exist only within a cell (TISSUE §T2). Derived from the scene.
+    std::vector<std::uint32_t> cell_start;
+    std::vector<std::uint32_t> cell;
     std::size_t size() const { return x.size(); }
+    std::size_t cells() const { return cell_start.empty() ? 1 : cell_start.size() - 1; }
+    std::size_t cellBegin(std::size_t c) const { return cell_start.empty() ? 0 : cell_start[c]; }
+    std::size_t cellEnd(std::size_t c) const { return cell_start.empty() ? x.size() : cell_start[c + 1]; }
+    void setCells(std::vector<std::uint32_t> starts);  // starts: first particle of each cell, then N_f
 };
 
 // Fluid-fluid pairs: the Verlet list (all pairs within 2h + skin at the last rebuild) and, refreshed every
@@ -69,6 +93,9 @@ struct FluidPairs {
 struct FluidPairBlocks {
     static constexpr std::uint32_t kEmpty = 0xffffffffu;  // padding slot
     static constexpr std::size_t kWidth = 4;              // slots per block
+    // A tissue's cells are placed this far apart along x for the pair search and pass (cell c shifted by
+    // c times it), beyond any tissue's size plus cutoff, so fluids of two cells are never partners.
+    static constexpr double kCellSeparation_m = 1e-2;
     std::vector<std::uint32_t> slot_particle;  // slot -> fluid particle or kEmpty; size a multiple of kWidth
     std::vector<std::uint32_t> entry_start;    // slot s: entry_block[entry_start[s] .. entry_start[s + 1])
     std::vector<std::uint32_t> entry_block;    // block index b, slots kWidth b .. kWidth b + kWidth - 1
@@ -149,6 +176,8 @@ struct World {
     double height_m = 100e-6;              // H, out-of-plane thickness of the slice
     double rest_density_kg_m3 = 1000;      // rho_0
     double wall_thickness_m = 6e-6;        // t_w
+    double lamella_thickness_m = 0;        // t_ml between a tissue's neighbouring walls (TISSUE §T1)
+    std::vector<std::uint8_t> cell_surface;  // 1 for a tissue's cell with an exposed wall (the outer ring)
     double smoothing_length_m = 0;         // h
     double fluid_spacing_m = 0;            // initial lattice spacing Delta
     double dt_s = 5e-9;                    // time step of the coming step [s]

@@ -23,7 +23,8 @@ const std::vector<EffectInfo>& effectRegistry() {
     static const std::vector<EffectInfo> table = {
         effects::continuityDensityInfo(), effects::pressureInfo(),       effects::morrisViscosityInfo(),
         effects::wallFluidContactInfo(),  effects::wallSpringInfo(),     effects::wallDashpotInfo(),
-        effects::wallBendingInfo(),       effects::wallWallRepulsionInfo(), effects::settlingDampingInfo(),
+        effects::wallBendingInfo(),       effects::wallWallRepulsionInfo(), effects::lamellaBondsInfo(),
+        effects::settlingDampingInfo(),
         effects::leapfrogInfo(),          effects::xsphInfo(),           effects::osmoticTransportInfo(),
         effects::smoothingRescaleInfo(),  effects::wallContractionInfo(),
         effects::shepardDensityInfo(),    effects::wallMassScalingInfo(),

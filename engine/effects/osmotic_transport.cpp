@@ -21,6 +21,7 @@ class OsmoticTransport final : public Effect {
 public:
     using Effect::Effect;
     void configure(World& world) override {
+        tissue_ = world.fluid.cells() > 1;
         lp_ = params_.real("permeability_m_Pa_s");
         pi_ref_Pa_ = params_.real("osmotic_potential_Pa");
         psi_e_Pa_ = params_.real("external_potential_Pa");
@@ -30,6 +31,10 @@ public:
         if (vant_hoff && !vant_hoff_) {
             const double given = params_.real("reference_mass_kg");
             m_ref_kg_ = given > 0 ? given : world.waterMass();
+            cell_m_ref_kg_.clear();
+            if (world.fluid.cells() > 1)  // each cell keeps its own solute (TISSUE §T3)
+                for (std::size_t c = 0; c < world.fluid.cells(); ++c)
+                    cell_m_ref_kg_.push_back(given > 0 ? given : cellTurgorAndWaterMass(world, c).water_mass_kg);
         }
         vant_hoff_ = vant_hoff;
         world.has_transport = true;
@@ -38,6 +43,7 @@ public:
         world.osmotic_potential_Pa = osmoticPotential(world.waterMass());
     }
     void run(Phase, World& world) override {
+        if (world.fluid.cells() > 1) return runTissue(world);
         auto& f = world.fluid;
         const TurgorAndWater tw = interiorTurgorAndWaterMass(world);
         const double m = tw.water_mass_kg, turgor = tw.turgor_Pa;
@@ -73,9 +79,43 @@ public:
         world.last_flux_kg_s = flux_kg_s;
         world.osmotic_potential_Pa = pi;
     }
+    // A tissue in the uniform drying mode: each cell exchanges with the outside over its whole wall, with its
+    // own turgor, water and solute (TISSUE §T3); the world's scalars are the tissue's: flux summed, Pi and the
+    // potential gap averaged over the cells.
+    void runTissue(World& world) {
+        auto& f = world.fluid;
+        const std::size_t cells = f.cells();
+        double flux_sum = 0, pi_sum = 0, gap_sum = 0;
+        for (std::size_t c = 0; c < cells; ++c) {
+            const TurgorAndWater tw = cellTurgorAndWaterMass(world, c);
+            const double m = tw.water_mass_kg;
+            if (m <= 0) continue;
+            const double pi = vant_hoff_ && m > 0 ? pi_ref_Pa_ * cell_m_ref_kg_[c] / m : pi_ref_Pa_;
+            double gap = psi_e_Pa_ - (tw.turgor_Pa + pi);
+            gap_sum += gap;
+            pi_sum += pi;
+            if (clip_Pa_ > 0) gap = std::clamp(gap, -clip_Pa_, clip_Pa_);
+            const double area_m2 = world.height_m * ringLength(world.wall, c);
+            const double cap_kg_s = max_step_fraction_ * m / world.dt_s;
+            const double flux_kg_s = std::clamp(world.rest_density_kg_m3 * lp_ * area_m2 * gap, -cap_kg_s, cap_kg_s);
+            const double dm = flux_kg_s * world.dt_s;
+            const double s = 1.0 + dm / m;
+            for (std::size_t a = f.cellBegin(c); a < f.cellEnd(c); ++a) {
+                const double m_new = f.solid_mass.empty() ? s * f.mass[a] : f.solid_mass[a] + s * (f.mass[a] - f.solid_mass[a]);
+                f.rho[a] *= m_new / f.mass[a];
+                f.mass[a] = m_new;
+            }
+            world.integrated_flux_kg += dm;
+            flux_sum += flux_kg_s;
+        }
+        world.last_flux_kg_s = flux_sum;
+        world.osmotic_potential_Pa = pi_sum / static_cast<double>(cells);
+        world.water_potential_gap_Pa = gap_sum / static_cast<double>(cells);
+    }
     void serializeState(StateArchive& ar) override {
         ar.io(m_ref_kg_);
         ar.io(vant_hoff_);
+        if (tissue_) ar.io(cell_m_ref_kg_);
     }
     StepLimit stepLimit(const World& world) const override {
         // Explicit exchange: a mass step dM/M changes P by about -K dM/M, which feeds back through the flux;
@@ -85,17 +125,26 @@ public:
         double twice_area = 0;
         const auto& w = world.wall;
         for (std::size_t k = 0; k < w.size(); ++k) {
-            const std::size_t k1 = (k + 1 == w.size()) ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             twice_area += w.x[k] * w.y[k1] - w.x[k1] * w.y[k];
         }
         return {std::abs(twice_area) / (lp_ * length * world.bulk_modulus_Pa), "water exchange 2V/(Lp A_w K)"};
     }
 
 private:
+    static double ringLength(const WallState& w, std::size_t r) {
+        double length = 0;
+        for (std::size_t k = w.ringBegin(r); k < w.ringEnd(r); ++k) {
+            const std::size_t k1 = w.next(k);
+            const double dx = w.x[k1] - w.x[k], dy = w.y[k1] - w.y[k];
+            length += std::sqrt(dx * dx + dy * dy);
+        }
+        return length;
+    }
     static double wallLength(const WallState& w) {
         double length = 0;
         for (std::size_t k = 0; k < w.size(); ++k) {
-            const std::size_t k1 = (k + 1 == w.size()) ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             // sqrt of the squares, not std::hypot (several times slower, every step): bead spacings are
             // micrometres, far from overflow or underflow.
             const double dx = w.x[k1] - w.x[k], dy = w.y[k1] - w.y[k];
@@ -105,6 +154,8 @@ private:
     }
     double osmoticPotential(double m) const { return vant_hoff_ && m > 0 ? pi_ref_Pa_ * m_ref_kg_ / m : pi_ref_Pa_; }
 
+    std::vector<double> cell_m_ref_kg_;  // a tissue's M_ref per cell (empty for one cell)
+    bool tissue_ = false;                // more than one cell (the state then holds cell_m_ref_kg_)
     double lp_ = 0, pi_ref_Pa_ = 0, psi_e_Pa_ = 0, clip_Pa_ = 0, m_ref_kg_ = 0, max_step_fraction_ = 1e-3;
     bool vant_hoff_ = false;
 };

@@ -65,13 +65,13 @@ private:
         const std::size_t n = w.size();
         double twice_area = 0;
         for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             twice_area += w.x[k] * w.y[k1] - w.x[k1] * w.y[k];
         }
         const double orient = twice_area >= 0 ? 1.0 : -1.0;  // +1 for a counter-clockwise ring
         const double s = 0.5 * background_Pa_ * world.height_m * orient;
         for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             const double ex = w.x[k1] - w.x[k], ey = w.y[k1] - w.y[k];
             // Outward normal of a CCW segment times its length is (ey, -ex); push inward, half per bead.
             const double fx = -s * ey, fy = s * ex;

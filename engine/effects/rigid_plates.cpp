@@ -131,7 +131,7 @@ private:
         // mean element length (a flat contact loads its beads evenly; the curved wall leaving it, little).
         double perimeter = 0;
         for (std::size_t k = 0; k < w.size(); ++k) {
-            const std::size_t k1 = k + 1 == w.size() ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             perimeter += std::hypot(w.x[k1] - w.x[k], w.y[k1] - w.y[k]);
         }
         const double element = w.size() ? perimeter / static_cast<double>(w.size()) : 0.0;

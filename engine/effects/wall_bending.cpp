@@ -14,8 +14,7 @@ namespace cellsim::effects {
 namespace {
 
 double turningAngle(const WallState& w, std::size_t k) {
-    const std::size_t n = w.size();
-    const std::size_t km = (k == 0) ? n - 1 : k - 1, kp = (k + 1 == n) ? 0 : k + 1;
+    const std::size_t km = w.prev(k), kp = w.next(k);
     const double ux = w.x[k] - w.x[km], uy = w.y[k] - w.y[km];
     const double wx = w.x[kp] - w.x[k], wy = w.y[kp] - w.y[k];
     return std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
@@ -39,10 +38,14 @@ public:
         } else {
             double twice_area = 0;
             for (std::size_t k = 0; k < n; ++k) {
-                const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+                const std::size_t k1 = w.next(k);
                 twice_area += w.x[k] * w.y[k1] - w.x[k1] * w.y[k];
             }
-            rest_.assign(n, (twice_area >= 0 ? 1.0 : -1.0) * 2.0 * std::numbers::pi / static_cast<double>(n));
+            // Each ring's regular polygon (one ring: 2 pi / N_w at every bead).
+            for (std::size_t r = 0; r < w.rings(); ++r)
+                for (std::size_t k = w.ringBegin(r); k < w.ringEnd(r); ++k)
+                    rest_[k] = (twice_area >= 0 ? 1.0 : -1.0) * 2.0 * std::numbers::pi /
+                               static_cast<double>(w.ringEnd(r) - w.ringBegin(r));
         }
     }
     void run(Phase, World& world) override {
@@ -51,7 +54,7 @@ public:
         if (n < 3) return;
         double energy = 0;
         for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t km = (k == 0) ? n - 1 : k - 1, kp = (k + 1 == n) ? 0 : k + 1;
+            const std::size_t km = w.prev(k), kp = w.next(k);
             const double ux = w.x[k] - w.x[km], uy = w.y[k] - w.y[km];
             const double wx = w.x[kp] - w.x[k], wy = w.y[kp] - w.y[k];
             const double u2 = ux * ux + uy * uy, w2 = wx * wx + wy * wy;

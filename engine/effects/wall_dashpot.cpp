@@ -20,7 +20,7 @@ public:
         auto& w = world.wall;
         const std::size_t n = w.size();
         for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             double fx = gamma_ * (w.vx_pred[k1] - w.vx_pred[k]);
             double fy = gamma_ * (w.vy_pred[k1] - w.vy_pred[k]);
             if (central_) {

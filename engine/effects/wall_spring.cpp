@@ -31,7 +31,7 @@ public:
         const double gth_N = gth_N_ * world.wall_modulus_factor;
         double energy = 0;
         for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+            const std::size_t k1 = w.next(k);
             const double dx = w.x[k1] - w.x[k], dy = w.y[k1] - w.y[k];
             const double l = std::sqrt(dx * dx + dy * dy);
             const double l0 = w.rest_length_m[k];

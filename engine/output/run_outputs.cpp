@@ -56,6 +56,25 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path) : file_(path) { file
 
 void TimeseriesWriter::write(const Measurements& m) { row(file_.stream(), m); }
 
+CellsWriter::CellsWriter(const std::string& path) : file_(path) {
+    file_.stream() << "t_s,cell_id,surface,water_kg,turgor_Pa,young_laplace_Pa,area_m2,perimeter_m,d_eq_m,d_feret_m,"
+                      "roundness,elongation,hoop_strain,max_bond_stretch,fluid_outside\n";
+    file_.stream().precision(10);
+}
+
+void CellsWriter::write(const World& world) {
+    const std::vector<Measurements> cells = measureCells(world);
+    auto& o = file_.stream();
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+        const Measurements& m = cells[c];
+        const bool surface = c < world.cell_surface.size() ? world.cell_surface[c] != 0 : true;
+        o << m.time_s << ',' << c << ',' << (surface ? 1 : 0) << ',' << m.mass_kg << ',' << m.turgor_Pa << ','
+          << m.young_laplace_Pa << ',' << m.area_m2 << ',' << m.perimeter_m << ',' << m.d_eq_m << ',' << m.d_feret_m
+          << ',' << m.roundness << ',' << m.elongation << ',' << m.hoop_strain << ',' << m.max_bond_stretch << ','
+          << m.fluid_outside << '\n';
+    }
+}
+
 std::string stagesCsv(const std::vector<StageRecord>& records, double height_m) {
     std::ostringstream o;
     o.precision(17);

@@ -23,6 +23,17 @@ private:
     AtomicFile file_;
 };
 
+// cells.csv of a tissue: one row per cell per output interval, each cell measured on its own (TISSUE §T4).
+class CellsWriter {
+public:
+    explicit CellsWriter(const std::string& path);
+    void write(const World& world);
+    void commit() { file_.commit(); }
+
+private:
+    AtomicFile file_;
+};
+
 std::string stagesCsv(const std::vector<StageRecord>& records, double height_m);
 
 struct RunInfo {

@@ -153,7 +153,7 @@ void writeWallVtp(const Snapshot& s, const std::string& path) {
     std::vector<long long> connectivity, offsets;
     for (std::size_t k = 0; k < elements; ++k) {
         connectivity.push_back(static_cast<long long>(k));
-        connectivity.push_back(static_cast<long long>((k + 1) % n));
+        connectivity.push_back(static_cast<long long>(s.wallNext(k) % n));
         offsets.push_back(static_cast<long long>(2 * (k + 1)));
     }
     dataArray(out, "Int64", "connectivity", 1, connectivity, 20);

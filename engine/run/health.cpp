@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/core/cell_view.hpp"
 #include "engine/core/geometry.hpp"
 #include "engine/core/shape_metrics.hpp"
 
@@ -53,7 +54,36 @@ std::string listOf(const std::vector<std::uint32_t>& v, const char* kind) {
 
 }  // namespace
 
+namespace {
+
+// A tissue is healthy when every cell is, each checked as a cell of its own (its fluid inside its own ring:
+// none in a neighbour) with the tissue's water balance; the margins are the worst over the cells, and the
+// first failing cell is reported with its particles numbered as in the tissue.
+HealthReport checkTissueHealth(const World& world, const Measurements& m, const HealthLimits& lim, bool shape_due) {
+    HealthReport worst;
+    for (std::size_t c = 0; c < world.fluid.cells(); ++c) {
+        const World cell = cellWorld(world, c);
+        Measurements mc = measure(cell);
+        mc.water_balance_rel = m.water_balance_rel;
+        ShapeMetrics shape;
+        if (shape_due) shape = measureShape(cell, world.contact_r0_m);
+        HealthReport r = checkHealth(cell, mc, lim, shape_due ? &shape : nullptr);
+        for (std::size_t i = 0; i < worst.margin.size(); ++i) worst.margin[i] = std::max(worst.margin[i], r.margin[i]);
+        if (!r.ok) {
+            for (auto& a : r.fluid) a += static_cast<std::uint32_t>(world.fluid.cellBegin(c));
+            for (auto& k : r.wall) k += static_cast<std::uint32_t>(world.wall.ringBegin(c));
+            r.message = "cell " + std::to_string(c) + ": " + r.message;
+            r.margin = worst.margin;
+            return r;
+        }
+    }
+    return worst;
+}
+
+}  // namespace
+
 HealthReport checkHealth(const World& world, const Measurements& m, const HealthLimits& lim, const ShapeMetrics* shape) {
+    if (isTissue(world)) return checkTissueHealth(world, m, lim, shape != nullptr);
     HealthReport r;
     const auto& f = world.fluid;
     const auto& w = world.wall;
@@ -118,7 +148,7 @@ HealthReport checkHealth(const World& world, const Measurements& m, const Health
     }
     const std::size_t nw = w.size();
     for (std::uint32_t k = 0; k < nw; ++k) {
-        const std::size_t k1 = (k + 1 == nw) ? 0 : k + 1;
+        const std::size_t k1 = w.next(k);
         bool bad = false;
         switch (r.failed) {
         case Monitor::Finite: bad = !std::isfinite(w.x[k]) || !std::isfinite(w.y[k]) || !std::isfinite(w.vx[k]); break;

@@ -35,6 +35,22 @@ const std::vector<ParamSpec>& geometrySpecs() {
     return s;
 }
 
+const std::vector<ParamSpec>& tissueSpecs() {
+    static const std::vector<ParamSpec> s = {
+        intParam("rings", 0, 0, 3,
+                 "rings of cells around the centre cell on a hexagonal lattice: 0 = one cell, 1 = 7, 2 = 19, "
+                 "3 = 37 cells (TISSUE §T1); more than one cell needs outline = rounded_hexagon"),
+        choiceParam("outline", {"circle", "rounded_hexagon"}, 0,
+                    "each cell's wall at rest: the single cell's circle, or a regular hexagon with rounded corners "
+                    "of the same wall length (TISSUE §T1; geometry.wall_beads a multiple of 6)"),
+        realParam("corner_radius_m", "m", 15e-6, 1e-6, 1e-3,
+                  "corner radius r_c of the rounded hexagon, below the cell radius (TISSUE §T1: 10-25 um)"),
+        realParam("lamella_thickness_m", "m", 1e-6, 0.0, 1e-4,
+                  "middle lamella t_ml between neighbouring walls: their bead lines are t_w + t_ml apart (TISSUE §T1)"),
+    };
+    return s;
+}
+
 const std::vector<ParamSpec>& numericsSpecs() {
     static const std::vector<ParamSpec> s = {
         realParam("dt_s", "s", 5e-9, 1e-11, 1e-5,
@@ -111,6 +127,7 @@ const std::vector<ParamSpec>& healthSpecs() {
 const std::vector<std::pair<std::string, const std::vector<ParamSpec>*>>& coreTables() {
     static const std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> t = {
         {"geometry", &geometrySpecs()},
+        {"tissue", &tissueSpecs()},
         {"numerics", &numericsSpecs()},
         {"steady_state", &steadySpecs()},
         {"output", &outputSpecs()},

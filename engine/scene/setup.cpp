@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/core/input_error.hpp"
+#include "engine/scene/tissue_layout.hpp"
 
 namespace cellsim {
 
@@ -66,6 +67,36 @@ double wavyPerimeter(double r_mean, double a, int n, std::size_t beads) {
     return l;
 }
 
+// Whether the scene's cells are rounded hexagons (a tissue); refuses a tissue the outline cannot build.
+bool isRoundedHexagon(const Scene& scene) {
+    const ParamSet& t = scene.table("tissue");
+    const ParamSet& g = scene.table("geometry");
+    const bool hexagonal = t.choice("outline") == "rounded_hexagon";
+    if (!hexagonal && t.integer("rings") > 0)
+        throw InputError(scene.where("tissue", "rings") + ": more than one cell needs tissue.outline = " +
+                         "\"rounded_hexagon\" (circles do not share walls)");
+    if (!hexagonal) return false;
+    if (g.integer("wall_beads") % 6 != 0)
+        throw InputError(scene.where("geometry", "wall_beads") + ": a rounded-hexagon outline needs a multiple " +
+                         "of 6 beads (each flat holds the same beads, facing its neighbour's), got " +
+                         std::to_string(g.integer("wall_beads")));
+    if (g.real("fluid_mass_fraction") < 1.0 || g.integer("wall_mode") > 0)
+        throw InputError(scene.where("tissue", "outline") + ": a rounded-hexagon outline starts fresh and unperturbed " +
+                         "(geometry.fluid_mass_fraction = 1, geometry.wall_mode = 0)");
+    return true;
+}
+
+RoundedHexagon cellOutline(const Scene& scene, double perimeter_m) {
+    RoundedHexagon h{perimeter_m, scene.table("tissue").real("corner_radius_m")};
+    if (!(h.flat_m() > 0)) {
+        std::ostringstream o;
+        o << scene.where("tissue", "corner_radius_m") << ": " << h.corner_m << " m leaves no flat on a wall of "
+          << perimeter_m << " m; expected below " << perimeter_m / (2.0 * std::numbers::pi) << " m";
+        throw InputError(o.str());
+    }
+    return h;
+}
+
 }  // namespace
 
 World buildWorld(const Scene& scene) {
@@ -75,6 +106,7 @@ World buildWorld(const Scene& scene) {
     w.height_m = g.real("height_m");
     w.rest_density_kg_m3 = g.real("rest_density_kg_m3");
     w.wall_thickness_m = g.real("wall_thickness_m");
+    w.lamella_thickness_m = scene.table("tissue").real("lamella_thickness_m");
     w.dt_s = num.real("dt_s");
     w.dt_prev_s = w.dt_s;
     w.kernel = kernelFromName(num.choice("kernel"));
@@ -90,7 +122,29 @@ World buildWorld(const Scene& scene) {
     const double chord = 2.0 * radius * std::sin(std::numbers::pi / static_cast<double>(nw));
     const double phi = g.real("fluid_mass_fraction");
     const int wave = g.integer("wall_wave_mode");
-    if (phi < 1.0 && wave > 0) {
+    const bool hexagonal = isRoundedHexagon(scene);
+    std::vector<Point> centres{{0.0, 0.0}};
+    if (hexagonal) {
+        // Every cell's ring has the single cell's wall length N_w l0 (TISSUE §T1), at rest in the outline.
+        const RoundedHexagon outline = cellOutline(scene, static_cast<double>(nw) * chord);
+        const double gap_m = w.wall_thickness_m + scene.table("tissue").real("lamella_thickness_m");
+        centres = hexagonalCentres(static_cast<int>(scene.table("tissue").integer("rings")),
+                                   2.0 * outline.apothem_m() + gap_m);
+        const int rings = static_cast<int>(scene.table("tissue").integer("rings"));
+        for (std::size_t c = 0; c < centres.size(); ++c)  // ring r holds cells 3r(r-1)+1 .. 3r(r+1)
+            w.cell_surface.push_back(c + 1 > static_cast<std::size_t>(3 * rings * (rings - 1) + 1) || rings == 0 ? 1 : 0);
+        const auto ring = outline.beads(nw);
+        std::vector<std::uint32_t> starts;
+        for (const auto& [cx, cy] : centres) {
+            starts.push_back(static_cast<std::uint32_t>(wall.x.size()));
+            for (const auto& [x, y] : ring) {
+                wall.x.push_back(cx + x);
+                wall.y.push_back(cy + y);
+            }
+        }
+        starts.push_back(static_cast<std::uint32_t>(wall.x.size()));
+        wall.setRings(starts);
+    } else if (phi < 1.0 && wave > 0) {
         // The wall at its fresh rest perimeter N l0, warped around the reduced fluid: bisect the amplitude.
         const double r_mean = radius * std::sqrt(phi), target = static_cast<double>(nw) * chord;
         double lo = 0, hi = r_mean;
@@ -110,16 +164,14 @@ World buildWorld(const Scene& scene) {
             wall.y.push_back(r * std::sin(th));
         }
     }
-    wall.vx.assign(nw, 0.0);
-    wall.vy.assign(nw, 0.0);
-    wall.vx_pred.assign(nw, 0.0);
-    wall.vy_pred.assign(nw, 0.0);
-    wall.fx.assign(nw, 0.0);
-    wall.fy.assign(nw, 0.0);
-    wall.ax_prev.assign(nw, 0.0);
-    wall.ay_prev.assign(nw, 0.0);
-    wall.rest_length_m.assign(nw, chord);
-    wall.tension_N.assign(nw, 0.0);
+    const std::size_t beads = wall.x.size();
+    for (auto* v : {&wall.vx, &wall.vy, &wall.vx_pred, &wall.vy_pred, &wall.fx, &wall.fy, &wall.ax_prev, &wall.ay_prev,
+                    &wall.tension_N})
+        v->assign(beads, 0.0);
+    wall.rest_length_m.assign(beads, chord);
+    if (hexagonal)  // stress-free in the outline: each element's rest length is its length there
+        for (std::size_t k = 0; k < beads; ++k)
+            wall.rest_length_m[k] = std::hypot(wall.x[wall.next(k)] - wall.x[k], wall.y[wall.next(k)] - wall.y[k]);
 
     const std::size_t nf = static_cast<std::size_t>(g.integer("fluid_particles"));
     const double clearance = g.real("fluid_clearance_ratio");
@@ -127,7 +179,27 @@ World buildWorld(const Scene& scene) {
     // With phi < 1 the same lattice is scaled by sqrt(phi): the same count, at rho0, in the disc R sqrt(phi).
     double spacing = (given > 0 ? given : (nf > 0 ? latticeSpacingFor(nf, radius, clearance) : 0.0)) * std::sqrt(phi);
     auto& f = w.fluid;
-    if (spacing > 0 && (nf > 0 || given > 0)) {
+    if (hexagonal && spacing > 0) {
+        // The single cell's lattice about each centre, kept clearance * Delta inside the outline; the cells'
+        // particles one after the other, each cell row by row.
+        const RoundedHexagon outline = cellOutline(scene, static_cast<double>(nw) * chord);
+        const double inset = clearance * spacing;
+        const int n = static_cast<int>(std::ceil(outline.apothem_m() * 2.0 / std::sqrt(3.0) / spacing)) + 1;
+        std::vector<std::uint32_t> starts;
+        for (const auto& [cx, cy] : centres) {
+            starts.push_back(static_cast<std::uint32_t>(f.x.size()));
+            for (int j = -n; j < n; ++j)
+                for (int i = -n; i < n; ++i) {
+                    const double x = (i + 0.5) * spacing, y = (j + 0.5) * spacing;
+                    if (outline.contains(x, y, inset)) {
+                        f.x.push_back(cx + x);
+                        f.y.push_back(cy + y);
+                    }
+                }
+        }
+        starts.push_back(static_cast<std::uint32_t>(f.x.size()));
+        f.setCells(starts);
+    } else if (spacing > 0 && (nf > 0 || given > 0)) {
         // Keep the lattice inside the innermost wall point when the wall starts perturbed.
         double limit = radius * std::sqrt(phi) * (1.0 - (mode > 0 ? amp : 0.0)) - clearance * spacing;
         if (phi < 1.0 && wave > 0) {

@@ -137,6 +137,7 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
     // thread copies and clears the slots of the particles it owns in the other loops of the step, and the
     // first lane's sums that reach past half_slot, which it writes.
     const std::array<std::size_t, kPairLanes + 1> cut{0, half, ns};
+    const bool separated = !f.cell.empty();  // a tissue: each cell's fluid shifted as the blocks were built
     WorkerPool::forHalves(pool, f.size(), [&](int l) {
         const std::size_t s0 = cut[static_cast<std::size_t>(l)], s1 = cut[static_cast<std::size_t>(l) + 1];
         if (l == 0) std::fill(first_acc_.begin(), first_acc_.end(), 0.0);
@@ -149,7 +150,7 @@ void FluidPairPass::run(World& world, WorkerPool* pool) {
                 prho[s] = 1.0;
                 continue;
             }
-            px[s] = f.x[a];
+            px[s] = separated ? f.x[a] + FluidPairBlocks::kCellSeparation_m * f.cell[a] : f.x[a];
             py[s] = f.y[a];
             pvx[s] = f.vx_pred[a];
             pvy[s] = f.vy_pred[a];

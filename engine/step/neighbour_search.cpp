@@ -18,7 +18,7 @@ void updateVirtualBeads(World& world) {
     v.fx.assign(n, 0.0);
     v.fy.assign(n, 0.0);
     for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t k1 = (k + 1 == n) ? 0 : k + 1;
+        const std::size_t k1 = w.next(k);
         v.x[k] = 0.5 * (w.x[k] + w.x[k1]);
         v.y[k] = 0.5 * (w.y[k] + w.y[k1]);
         v.vx[k] = 0.5 * (w.vx_pred[k] + w.vx_pred[k1]);
@@ -51,7 +51,16 @@ void NeighbourSearch::buildFluidBlocks(World& world) {
     // within 2h of the heights tried (docs/performance.md).
     // The reach is the Verlet list's, 2h + skin, so no pair within 2h is missing before the next rebuild.
     constexpr double kBandHeightPerH = 1.25;
-    block_builder_.build(fluid_x0_, fluid_y0_, 2.0 * built_h_m_ + skin_m_, kBandHeightPerH * built_h_m_, world.pool,
+    // A tissue's cells are laid out side by side along x, kCellSeparation_m apart (the pair pass places them
+    // the same way), so no two cells' fluids are ever within the cutoff of each other (TISSUE §T2).
+    const std::vector<double>* x0 = &fluid_x0_;
+    if (!world.fluid.cell.empty()) {
+        separated_x_.resize(fluid_x0_.size());
+        for (std::size_t a = 0; a < fluid_x0_.size(); ++a)
+            separated_x_[a] = fluid_x0_[a] + FluidPairBlocks::kCellSeparation_m * world.fluid.cell[a];
+        x0 = &separated_x_;
+    }
+    block_builder_.build(*x0, fluid_y0_, 2.0 * built_h_m_ + skin_m_, kBandHeightPerH * built_h_m_, world.pool,
                          world.fluid_blocks);
 }
 
@@ -194,6 +203,7 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
                 const std::uint32_t a = cell_particles_[s];
                 for (std::uint32_t t = s + 1; t < cell_start_[c + 1]; ++t) {
                     const std::uint32_t b = cell_particles_[t];
+                    if (!f.cell.empty() && f.cell[a] != f.cell[b]) continue;  // fluids of two cells never pair
                     const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
                     if (dx * dx + dy * dy < c2) {
                         p.list_i.push_back(std::min(a, b));
@@ -206,6 +216,7 @@ void NeighbourSearch::buildFluidPairs(World& world, double cutoff_m) {
                     const std::uint32_t o = static_cast<std::uint32_t>(oy * nx_ + ox);
                     for (std::uint32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) {
                         const std::uint32_t b = cell_particles_[t];
+                        if (!f.cell.empty() && f.cell[a] != f.cell[b]) continue;
                         const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
                         if (dx * dx + dy * dy < c2) {
                             p.list_i.push_back(std::min(a, b));
@@ -290,8 +301,8 @@ void NeighbourSearch::buildWallPairs(World& world, double cutoff_m) {
         kk.clear();
         ll.clear();
         for (std::size_t k = lane == 0 ? 0 : split; k < (lane == 0 ? split : n); ++k) {
-            for (std::size_t l = k + 2; l < n; ++l) {
-                if (k == 0 && l == n - 1) continue;  // bonded across the ring closure
+            for (std::size_t l = k + 1; l < n; ++l) {
+                if (l == w.next(k) || k == w.next(l)) continue;  // bonded along a ring (also across its closure)
                 const double dx = w.x[k] - w.x[l], dy = w.y[k] - w.y[l];
                 if (dx * dx + dy * dy < c2) {
                     kk.push_back(static_cast<std::uint32_t>(k));

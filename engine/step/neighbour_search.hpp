@@ -54,6 +54,7 @@ private:
     std::uint64_t rebuilds_ = 0;
     double built_h_m_ = 0;
     std::vector<double> fluid_x0_, fluid_y0_, wall_x0_, wall_y0_;  // positions at the last build
+    std::vector<double> separated_x_;  // a tissue's fluid x with each cell shifted (FluidPairBlocks)
 
     // Cell grid of fluid particles (counting sort), reused between builds to avoid allocation.
     double grid_x0_ = 0, grid_y0_ = 0, cell_m_ = 0;

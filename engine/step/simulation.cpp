@@ -183,7 +183,7 @@ void Simulation::step() {
     // Reactions collected on the massless virtual beads go 1/2-1/2 to their end beads (MODEL §1.3).
     const std::size_t nw = w.size();
     for (std::size_t k = 0; k < nw; ++k) {
-        const std::size_t k1 = (k + 1 == nw) ? 0 : k + 1;
+        const std::size_t k1 = w.next(k);
         const double hx = 0.5 * world_.virt.fx[k], hy = 0.5 * world_.virt.fy[k];
         w.fx[k] += hx;
         w.fy[k] += hy;
@@ -302,6 +302,7 @@ Snapshot Simulation::snapshot() const {
     s.time_s = world_.time_s;
     s.scene_name = scene_.name;
     s.wall_x_m = w.x;
+    s.wall_ring_start = w.ring_start;
     s.wall_y_m = w.y;
     s.wall_tension_N = w.tension_N;
     s.wall_thickness_m = world_.wall_thickness_m;
