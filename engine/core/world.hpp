@@ -178,6 +178,7 @@ struct World {
     double wall_thickness_m = 6e-6;        // t_w
     double lamella_thickness_m = 0;        // t_ml between a tissue's neighbouring walls (TISSUE §T1)
     std::vector<std::uint8_t> cell_surface;  // 1 for a tissue's cell with an exposed wall (the outer ring)
+    std::size_t lamella_bonds = 0;         // bonds between neighbouring walls (written by lamella_bonds)
     double smoothing_length_m = 0;         // h
     double fluid_spacing_m = 0;            // initial lattice spacing Delta
     double dt_s = 5e-9;                    // time step of the coming step [s]

@@ -31,6 +31,7 @@ public:
         // The bonds are formed once, from the walls at set-up (configure runs again after parameter changes).
         if (!formed_) formBonds(world, params_.real("bond_radius_ratio") * (world.wall_thickness_m + t_ml));
         formed_ = true;
+        world.lamella_bonds = a_.size();
     }
     void run(Phase, World& world) override {
         auto& w = world.wall;
