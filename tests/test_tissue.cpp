@@ -230,3 +230,33 @@ TEST_CASE("tissue_fresh, 7 cells: each cell at P = Psi_e - Pi within 0.5 %, shar
         CHECK(deviation < 0.02 * h.flat_m());
     }
 }
+
+TEST_CASE("tissue: a run continued from its state goes on bit for bit, and 1, 2, 3 threads give one state hash") {
+    // The rings, the cells' fluids and the bonds must all survive a state file (the bonds in the lamella
+    // effect's own state), and the per-cell loops and the pair pass must not depend on the thread count.
+    auto scene = [](int threads) {
+        Scene s = loadScene(std::string(CELLSIM_SCENE_DIR) + "/tissue_fresh.toml");
+        applyOverride(s, "tissue.rings=1");
+        applyOverride(s, "numerics.threads=" + std::to_string(threads));
+        return s;
+    };
+    auto runTo = [](Runner& r, double t_s) {
+        while (r.sim().world().time_s < t_s && r.advance(RunTarget{t_s, false})) {
+        }
+    };
+    Runner whole(scene(1));
+    runTo(whole, 4e-6);
+    Runner copy(scene(1));
+    copy.loadCapture(whole.capture(), "a capture");
+    runTo(whole, 8e-6);
+    runTo(copy, 8e-6);
+    REQUIRE(whole.sim().world().step > 500);
+    CHECK(copy.sim().world().step == whole.sim().world().step);
+    CHECK(copy.sim().stateHash() == whole.sim().stateHash());
+    for (int threads : {2, 3}) {
+        Runner r(scene(threads));
+        REQUIRE(r.sim().threads() == threads);
+        runTo(r, 8e-6);
+        CHECK(r.sim().stateHash() == whole.sim().stateHash());
+    }
+}

@@ -25,9 +25,7 @@ public:
         for (double l : w.rest_length_m) l0 += l / static_cast<double>(w.size());
         k_n_N_m_ = t_ml > 0 ? params_.real("modulus_Pa") * l0 * world.height_m / t_ml : 0.0;
         k_t_N_m_ = t_ml > 0 ? params_.real("shear_modulus_Pa") * l0 * world.height_m / t_ml : 0.0;
-        const double zeta = params_.real("damping_ratio");
-        c_n_N_s_m_ = 2.0 * zeta * std::sqrt(k_n_N_m_ * 0.5 * w.bead_mass_kg);
-        c_t_N_s_m_ = 2.0 * zeta * std::sqrt(k_t_N_m_ * 0.5 * w.bead_mass_kg);
+        zeta_ = params_.real("damping_ratio");
         // The bonds are formed once, from the walls at set-up (configure runs again after parameter changes).
         if (!formed_) formBonds(world, params_.real("bond_radius_ratio") * (world.wall_thickness_m + t_ml));
         formed_ = true;
@@ -35,6 +33,9 @@ public:
     }
     void run(Phase, World& world) override {
         auto& w = world.wall;
+        // The dashpots from the bead mass in force now (wall_mass_scaling may change it after configure).
+        const double c_n_N_s_m = 2.0 * zeta_ * std::sqrt(k_n_N_m_ * 0.5 * w.bead_mass_kg);
+        const double c_t_N_s_m = 2.0 * zeta_ * std::sqrt(k_t_N_m_ * 0.5 * w.bead_mass_kg);
         double energy = 0;
         for (std::size_t q = 0; q < a_.size(); ++q) {
             const std::size_t a = a_[q], b = b_[q], ap = w.next(a), am = w.prev(a);
@@ -48,11 +49,11 @@ public:
             const double dvx = w.vx_pred[b] - w.vx_pred[a], dvy = w.vy_pred[b] - w.vy_pred[a];
             // Normal: central spring and dashpot, force on b along e.
             const double stretch = r - rest_m_[q];
-            const double fn = -k_n_N_m_ * stretch - c_n_N_s_m_ * (dvx * ex + dvy * ey);
+            const double fn = -k_n_N_m_ * stretch - c_n_N_s_m * (dvx * ex + dvy * ey);
             // Tangential: slide s along a's wall; force on b along t, and on a's neighbours along n.
             const double s = dx * tx + dy * ty, d_n = dx * nx + dy * ny;
             const double slide = s - slide0_m_[q];
-            const double ft = -k_t_N_m_ * slide - c_t_N_s_m_ * (dvx * tx + dvy * ty);
+            const double ft = -k_t_N_m_ * slide - c_t_N_s_m * (dvx * tx + dvy * ty);
             const double fnb = -k_t_N_m_ * slide * d_n / L;  // on next(a); minus it on prev(a)
             w.fx[b] += fn * ex + ft * tx;
             w.fy[b] += fn * ey + ft * ty;
@@ -110,7 +111,7 @@ private:
         }
     }
 
-    double k_n_N_m_ = 0, k_t_N_m_ = 0, c_n_N_s_m_ = 0, c_t_N_s_m_ = 0;
+    double k_n_N_m_ = 0, k_t_N_m_ = 0, zeta_ = 0;
     bool formed_ = false;
     std::vector<std::uint32_t> a_, b_;       // bonded beads (a < b)
     std::vector<double> rest_m_, slide0_m_;  // |d| and s at set-up [m]
