@@ -25,7 +25,8 @@ add_library(cellsim_effects STATIC
   effects/settling_damping.cpp effects/shepard_density.cpp
   effects/smoothing_rescale.cpp effects/turgor_law.cpp effects/wall_bending.cpp effects/wall_contraction.cpp
   effects/wall_dashpot.cpp effects/wall_fluid_contact.cpp effects/wall_mass_scaling.cpp effects/wall_spring.cpp
-  effects/wall_stiffening.cpp effects/wall_wall_repulsion.cpp effects/xsph.cpp effects/lamella_bonds.cpp)
+  effects/wall_stiffening.cpp effects/wall_wall_repulsion.cpp effects/xsph.cpp effects/lamella_bonds.cpp
+  effects/cell_to_cell_transport.cpp)
 target_link_libraries(cellsim_effects PUBLIC cellsim_core)
 
 # Scene files: parsing, the core parameter tables, accuracy presets, the initial state.

@@ -178,6 +178,16 @@ struct World {
     double lamella_thickness_m = 0;        // t_ml between a tissue's neighbouring walls (TISSUE §T1)
     std::vector<std::uint8_t> cell_surface;  // 1 for a tissue's cell with an exposed wall (the outer ring)
     std::size_t lamella_bonds = 0;         // bonds between neighbouring walls (written by lamella_bonds)
+    // Neighbouring cells i < j of a tissue and the wall length they share, bond count x mean l0 [m] (TISSUE
+    // §T3; written by lamella_bonds, empty without it): what cell-to-cell water and surface drying exchange over.
+    struct CellContact {
+        std::uint32_t i = 0, j = 0;
+        double shared_length_m = 0;
+    };
+    std::vector<CellContact> cell_contacts;
+    // Each cell's osmotic potential Pi_i at the last transport step [Pa] (written by osmotic_transport in a
+    // tissue, which owns the solute law; read by cell_to_cell_transport).
+    std::vector<double> cell_osmotic_potential_Pa;
     double smoothing_length_m = 0;         // h
     double fluid_spacing_m = 0;            // initial lattice spacing Delta
     double dt_s = 5e-9;                    // time step of the coming step [s]

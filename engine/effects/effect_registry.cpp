@@ -26,6 +26,7 @@ const std::vector<EffectInfo>& effectRegistry() {
         effects::wallBendingInfo(),       effects::wallWallRepulsionInfo(), effects::lamellaBondsInfo(),
         effects::settlingDampingInfo(),
         effects::leapfrogInfo(),          effects::xsphInfo(),           effects::osmoticTransportInfo(),
+        effects::cellToCellTransportInfo(),  // after osmotic_transport: it reads each cell's Pi from it
         effects::smoothingRescaleInfo(),  effects::wallContractionInfo(),
         effects::shepardDensityInfo(),    effects::wallMassScalingInfo(),
         // Drying mechanisms (docs/drying.md): Transport phase, after the exchange.
@@ -50,6 +51,9 @@ std::string missingEffectDependency(const std::vector<std::string>& listed) {
     if (has("pressure") && !has("continuity_density") && !has("shepard_density"))
         return "'pressure' needs a density effect (without one the density stays rho0 and the pressure 0, MODEL "
                "§2.6): list 'continuity_density' or 'shepard_density'";
+    if (has("cell_to_cell_transport") && (!has("osmotic_transport") || !has("lamella_bonds")))
+        return "'cell_to_cell_transport' needs 'osmotic_transport' (each cell's osmotic potential) and "
+               "'lamella_bonds' (the length two cells share, TISSUE §T3): list both";
     return {};
 }
 

@@ -18,6 +18,7 @@ EffectInfo wallMassScalingInfo();     // wall_mass_scaling.cpp    MODEL §5.3, �
 EffectInfo leapfrogInfo();            // leapfrog.cpp             MODEL §5.1
 EffectInfo xsphInfo();                // xsph.cpp                 MODEL §2.10, §0.4 P7
 EffectInfo osmoticTransportInfo();    // osmotic_transport.cpp    MODEL §3, §0.4 P1
+EffectInfo cellToCellTransportInfo(); // cell_to_cell_transport.cpp TISSUE §T3
 EffectInfo smoothingRescaleInfo();    // smoothing_rescale.cpp    MODEL §4.4.1 step 5, §4.4.2
 EffectInfo wallContractionInfo();     // wall_contraction.cpp     MODEL §4.3, §4.4.2
 EffectInfo shepardDensityInfo();      // shepard_density.cpp      MODEL §2.7 option 2, §4.4.2

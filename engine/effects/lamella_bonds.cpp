@@ -32,6 +32,7 @@ public:
         if (!formed_) formBonds(world, params_.real("bond_radius_ratio") * (world.wall_thickness_m + t_ml));
         formed_ = true;
         world.lamella_bonds = a_.size();
+        writeContacts(world, l0);
     }
     void run(Phase, World& world) override {
         auto& w = world.wall;
@@ -82,6 +83,28 @@ public:
     }
 
 private:
+    // The length each pair of cells shares, bond count x mean l0 (TISSUE §T3). The bonds are its definition, so
+    // the water effects read it from the world instead of finding neighbours again from the geometry, and a
+    // bond taken out would take its length with it. Ring r is cell r.
+    void writeContacts(World& world, double l0_m) const {
+        const auto& w = world.wall;
+        std::vector<std::uint32_t> ring(w.size());
+        for (std::size_t r = 0; r < w.rings(); ++r)
+            for (std::size_t k = w.ringBegin(r); k < w.ringEnd(r); ++k) ring[k] = static_cast<std::uint32_t>(r);
+        std::vector<World::CellContact> contacts;
+        for (std::size_t q = 0; q < a_.size(); ++q) {
+            const std::uint32_t i = std::min(ring[a_[q]], ring[b_[q]]), j = std::max(ring[a_[q]], ring[b_[q]]);
+            auto it = std::find_if(contacts.begin(), contacts.end(),
+                                   [&](const World::CellContact& c) { return c.i == i && c.j == j; });
+            if (it == contacts.end()) it = contacts.insert(contacts.end(), World::CellContact{i, j, 0.0});
+            it->shared_length_m += l0_m;
+        }
+        std::sort(contacts.begin(), contacts.end(), [](const World::CellContact& x, const World::CellContact& y) {
+            return x.i != y.i ? x.i < y.i : x.j < y.j;
+        });
+        world.cell_contacts = std::move(contacts);
+    }
+
     // Bead a to the nearest bead of another ring within reach_m; each pair once (a < b, both nearest-first).
     void formBonds(const World& world, double reach_m) {
         const auto& w = world.wall;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/effects/cell_water.hpp"
 #include "engine/effects/effects.hpp"
 #include "engine/core/turgor.hpp"
 #include "engine/core/worker_pool.hpp"
@@ -22,6 +23,7 @@ public:
     using Effect::Effect;
     void configure(World& world) override {
         tissue_ = world.fluid.cells() > 1;
+        surface_ = params_.choice("exchange") == "surface";
         lp_ = params_.real("permeability_m_Pa_s");
         pi_ref_Pa_ = params_.real("osmotic_potential_Pa");
         psi_e_Pa_ = params_.real("external_potential_Pa");
@@ -79,32 +81,31 @@ public:
         world.last_flux_kg_s = flux_kg_s;
         world.osmotic_potential_Pa = pi;
     }
-    // A tissue in the uniform drying mode: each cell exchanges with the outside over its whole wall, with its
-    // own turgor, water and solute (TISSUE §T3); the world's scalars are the tissue's: flux summed, Pi and the
-    // potential gap averaged over the cells.
+    // A tissue: each cell exchanges with the outside with its own turgor, water and solute (TISSUE §T3), over
+    // its whole wall (uniform mode) or only its exposed wall (surface mode); the world's scalars are the
+    // tissue's: flux summed, Pi and the potential gap averaged over the cells; each cell's Pi is shared in
+    // world.cell_osmotic_potential_Pa for the exchange between cells.
     void runTissue(World& world) {
         auto& f = world.fluid;
         const std::size_t cells = f.cells();
+        world.cell_osmotic_potential_Pa.resize(cells);
+        const std::vector<double> exposed = surface_ ? exposedFractions(world) : std::vector<double>{};
         double flux_sum = 0, pi_sum = 0, gap_sum = 0;
         for (std::size_t c = 0; c < cells; ++c) {
             const TurgorAndWater tw = cellTurgorAndWaterMass(world, c);
             const double m = tw.water_mass_kg;
             if (m <= 0) continue;
             const double pi = vant_hoff_ && m > 0 ? pi_ref_Pa_ * cell_m_ref_kg_[c] / m : pi_ref_Pa_;
+            world.cell_osmotic_potential_Pa[c] = pi;
             double gap = psi_e_Pa_ - (tw.turgor_Pa + pi);
             gap_sum += gap;
             pi_sum += pi;
             if (clip_Pa_ > 0) gap = std::clamp(gap, -clip_Pa_, clip_Pa_);
-            const double area_m2 = world.height_m * ringLength(world.wall, c);
+            const double area_m2 = world.height_m * ringLength(world.wall, c) * (surface_ ? exposed[c] : 1.0);
             const double cap_kg_s = max_step_fraction_ * m / world.dt_s;
             const double flux_kg_s = std::clamp(world.rest_density_kg_m3 * lp_ * area_m2 * gap, -cap_kg_s, cap_kg_s);
             const double dm = flux_kg_s * world.dt_s;
-            const double s = 1.0 + dm / m;
-            for (std::size_t a = f.cellBegin(c); a < f.cellEnd(c); ++a) {
-                const double m_new = f.solid_mass.empty() ? s * f.mass[a] : f.solid_mass[a] + s * (f.mass[a] - f.solid_mass[a]);
-                f.rho[a] *= m_new / f.mass[a];
-                f.mass[a] = m_new;
-            }
+            scaleCellWater(f, c, 1.0 + dm / m);
             world.integrated_flux_kg += dm;
             flux_sum += flux_kg_s;
         }
@@ -132,6 +133,26 @@ public:
     }
 
 private:
+    // Surface mode (TISSUE §T3): the share of each cell's wall that sees the outside, L_i,out / L_i with
+    // L_i,out = rest wall length less the length shared with neighbours; 0 for a cell with no exposed wall
+    // (an inner cell: its corners face the closed voids between three cells, not the air). Taken as a share
+    // of the rest length and applied to the current length, so a stretched wall exchanges over its stretch.
+    static std::vector<double> exposedFractions(const World& world) {
+        const auto& w = world.wall;
+        std::vector<double> shared(w.rings(), 0.0);
+        for (const World::CellContact& k : world.cell_contacts) {
+            shared[k.i] += k.shared_length_m;
+            shared[k.j] += k.shared_length_m;
+        }
+        std::vector<double> fraction(w.rings(), 0.0);
+        for (std::size_t r = 0; r < w.rings(); ++r) {
+            if (r < world.cell_surface.size() && world.cell_surface[r] == 0) continue;
+            double rest_m = 0;
+            for (std::size_t k = w.ringBegin(r); k < w.ringEnd(r); ++k) rest_m += w.rest_length_m[k];
+            fraction[r] = rest_m > 0 ? std::max(0.0, 1.0 - shared[r] / rest_m) : 0.0;
+        }
+        return fraction;
+    }
     static double ringLength(const WallState& w, std::size_t r) {
         double length = 0;
         for (std::size_t k = w.ringBegin(r); k < w.ringEnd(r); ++k) {
@@ -156,6 +177,7 @@ private:
 
     std::vector<double> cell_m_ref_kg_;  // a tissue's M_ref per cell (empty for one cell)
     bool tissue_ = false;                // more than one cell (the state then holds cell_m_ref_kg_)
+    bool surface_ = false;               // a tissue exchanges with the outside over exposed walls only
     double lp_ = 0, pi_ref_Pa_ = 0, psi_e_Pa_ = 0, clip_Pa_ = 0, m_ref_kg_ = 0, max_step_fraction_ = 1e-3;
     bool vant_hoff_ = false;
 };
@@ -176,6 +198,9 @@ const std::vector<ParamSpec>& specs() {
                   "clip |Psi_e - Psi_c| in the flux law (MODEL §0.4 P8: optional, 50 kPa); 0 = no clip"),
         realParam("max_mass_change_per_step", "1", 1e-3, 1e-9, 0.1,
                   "cap on |dM|/M in one step (MODEL §3.2 c: 0.1 %); the seed's runs stay near 1e-5"),
+        choiceParam("exchange", {"uniform", "surface"}, 0,
+                    "a tissue's cells see Psi_e over their whole wall (uniform) or only over the wall not shared "
+                    "with a neighbour (surface: inner cells dry through their neighbours, TISSUE §T3)"),
     };
     return s;
 }
