@@ -77,7 +77,7 @@ const char* kNetworkEffects = "\"lamella_bonds\", \"leapfrog\", \"osmotic_transp
 
 }  // namespace
 
-TEST_CASE("cell_to_cell_transport: shared lengths from the bonds, and the tissue's water constant while cells exchange") {
+TEST_CASE("tissue water: shared lengths from the bonds; the tissue's water constant while cells exchange") {
     // Full mechanics, 7 cells from rest, no outside exchange (Lp = 0); the centre cell given 1 % more water, so
     // its turgor rises above its neighbours' and it loses water to them.
     Scene scene = sevenCells("\"continuity_density\", \"pressure\", \"morris_viscosity\", \"wall_fluid_contact\", "
@@ -114,7 +114,7 @@ TEST_CASE("cell_to_cell_transport: shared lengths from the bonds, and the tissue
     CHECK(w.integrated_flux_kg == 0.0);
 }
 
-TEST_CASE("cell_to_cell_transport: a small moisture difference decays at the graph Laplacian's rates (TISSUE §T3)") {
+TEST_CASE("tissue water: a small moisture difference decays at the graph Laplacian's rates (TISSUE §T3)") {
     // The 7 cells form a wheel graph: the centre joined to 6 ring cells, each joined to its 2 ring neighbours,
     // every edge with the same weight g = rho_w L_cc H L_ij. Flaccid cells have the capacitance
     // C = dPsi/dM = -Pi_ref / M_ref (Psi = Pi_ref M_ref / M), so a deviation along a Laplacian eigenvector of
@@ -168,7 +168,7 @@ TEST_CASE("cell_to_cell_transport: a small moisture difference decays at the gra
     }
 }
 
-TEST_CASE("osmotic_transport surface mode: only exposed walls see Psi_e, so the surface cells dry first") {
+TEST_CASE("tissue water: in surface mode only exposed walls see Psi_e and the surface cells dry first") {
     const std::string dry = "[osmotic_transport]\npermeability_m_Pa_s = 5e-6\nosmotic_law = \"van_t_hoff\"\n"
                             "osmotic_potential_Pa = -300e3\nexternal_potential_Pa = -500e3\n";
     const std::string step = "[numerics]\ndt_s = 2e-8\n";
