@@ -55,11 +55,7 @@ public:
         // (M_i = rho A_i H, A_i the cell's area).
         const auto& w = world.wall;
         if (l_cc_ <= 0 || world.cell_contacts.empty() || w.rings() < 2) return {};
-        std::vector<double> shared(w.rings(), 0.0);
-        for (const World::CellContact& k : world.cell_contacts) {
-            shared[k.i] += k.shared_length_m;
-            shared[k.j] += k.shared_length_m;
-        }
+        const std::vector<double> shared = sharedWallLengths(world);
         double dt = std::numeric_limits<double>::infinity();
         for (std::size_t r = 0; r < w.rings(); ++r) {
             if (shared[r] <= 0) continue;

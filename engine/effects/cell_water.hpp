@@ -3,6 +3,7 @@
 // s = 1 + dM/M, its density by its own mass ratio, so the particle volume is kinematic and added water first
 // raises pressure; dry matter (solid_mass) is never moved. Shared by the effects that move a tissue's water.
 #include <cstddef>
+#include <vector>
 
 #include "engine/core/world.hpp"
 
@@ -14,6 +15,16 @@ inline void scaleCellWater(FluidState& f, std::size_t c, double s) {
         f.rho[a] *= m_new / f.mass[a];
         f.mass[a] = m_new;
     }
+}
+
+// The wall length each cell shares with its neighbours [m] (from world.cell_contacts; 0 for a cell alone).
+inline std::vector<double> sharedWallLengths(const World& world) {
+    std::vector<double> shared(world.wall.rings(), 0.0);
+    for (const World::CellContact& k : world.cell_contacts) {
+        shared[k.i] += k.shared_length_m;
+        shared[k.j] += k.shared_length_m;
+    }
+    return shared;
 }
 
 }  // namespace cellsim::effects

@@ -15,6 +15,14 @@
 namespace cellsim::effects {
 namespace {
 
+// The ring (cell) each bead belongs to.
+std::vector<std::uint32_t> ringOfBead(const WallState& w) {
+    std::vector<std::uint32_t> ring(w.size());
+    for (std::size_t r = 0; r < w.rings(); ++r)
+        for (std::size_t k = w.ringBegin(r); k < w.ringEnd(r); ++k) ring[k] = static_cast<std::uint32_t>(r);
+    return ring;
+}
+
 class LamellaBonds final : public Effect {
 public:
     using Effect::Effect;
@@ -89,9 +97,7 @@ private:
     // bond taken out would take its length with it. Ring r is cell r.
     void writeContacts(World& world, double l0_m) const {
         const auto& w = world.wall;
-        std::vector<std::uint32_t> ring(w.size());
-        for (std::size_t r = 0; r < w.rings(); ++r)
-            for (std::size_t k = w.ringBegin(r); k < w.ringEnd(r); ++k) ring[k] = static_cast<std::uint32_t>(r);
+        const std::vector<std::uint32_t> ring = ringOfBead(w);
         std::vector<World::CellContact> contacts;
         for (std::size_t q = 0; q < a_.size(); ++q) {
             const std::uint32_t i = std::min(ring[a_[q]], ring[b_[q]]), j = std::max(ring[a_[q]], ring[b_[q]]);
@@ -109,9 +115,7 @@ private:
     // Bead a to the nearest bead of another ring within reach_m; each pair once (a < b, both nearest-first).
     void formBonds(const World& world, double reach_m) {
         const auto& w = world.wall;
-        std::vector<std::size_t> ring(w.size());
-        for (std::size_t r = 0; r < w.rings(); ++r)
-            for (std::size_t k = w.ringBegin(r); k < w.ringEnd(r); ++k) ring[k] = r;
+        const std::vector<std::uint32_t> ring = ringOfBead(w);
         for (std::size_t a = 0; a < w.size(); ++a) {
             std::size_t best = a;
             double best2 = reach_m * reach_m;

@@ -139,11 +139,7 @@ private:
     // of the rest length and applied to the current length, so a stretched wall exchanges over its stretch.
     static std::vector<double> exposedFractions(const World& world) {
         const auto& w = world.wall;
-        std::vector<double> shared(w.rings(), 0.0);
-        for (const World::CellContact& k : world.cell_contacts) {
-            shared[k.i] += k.shared_length_m;
-            shared[k.j] += k.shared_length_m;
-        }
+        const std::vector<double> shared = sharedWallLengths(world);
         std::vector<double> fraction(w.rings(), 0.0);
         for (std::size_t r = 0; r < w.rings(); ++r) {
             if (r < world.cell_surface.size() && world.cell_surface[r] == 0) continue;
