@@ -1,7 +1,9 @@
 // cellsim bench throughput: the full cell step (every default effect of fresh_cell, neighbour rebuilds
-// included) at several resolutions; particle-steps per second, ns per fluid pair, and the share of each phase.
+// included) at several resolutions, and the fresh tissue of 1 to 37 cells; particle-steps per second, ns per
+// fluid pair, and the share of each phase.
 // Timings are printed and written, never asserted (they depend on the machine and its load). With --results the
 // run is also kept as <DIR>/<machine>/throughput.csv, each row naming the CPU, core count, date and commit.
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -38,8 +40,17 @@ Scene sceneAt(int n_fluid, int threads) {
     return s;
 }
 
+// tissue_fresh with `rings` rings of cells around the centre (0, 1, 2, 3: 1, 7, 19, 37 cells), as the scene runs
+// it (its own resolution and time step), on `threads` threads.
+Scene tissueAt(int rings, int threads) {
+    Scene s = loadScene(resolveScene("tissue_fresh"));
+    applyOverride(s, "tissue.rings=" + std::to_string(rings));
+    applyOverride(s, "numerics.threads=" + std::to_string(threads));
+    return s;
+}
+
 struct Result {
-    int n_fluid = 0, threads = 1;
+    int n_fluid = 0, n_wall = 0, cells = 1, threads = 1;
     std::uint64_t steps = 0;
     double wall_s = 0, pairs = 0, pair_pass_s = 0;
     std::uint64_t rebuilds = 0;  // neighbour list rebuilds during the timed steps
@@ -48,8 +59,8 @@ struct Result {
     std::vector<std::pair<std::string, double>> effect_s;  // wall time inside each effect [s]
 };
 
-Result measure(int n_fluid, int threads, std::uint64_t steps) {
-    Simulation sim(sceneAt(n_fluid, threads));
+Result measure(Scene scene, std::uint64_t steps) {
+    Simulation sim(std::move(scene));
     sim.run(200);  // past the first neighbour build and the start transient of the lists
     const auto phases0 = sim.phaseSeconds();
     const double pair_pass0 = sim.pairPassSeconds();
@@ -64,6 +75,8 @@ Result measure(int n_fluid, int threads, std::uint64_t steps) {
     }
     Result r;
     r.n_fluid = static_cast<int>(sim.world().fluid.size());
+    r.n_wall = static_cast<int>(sim.world().wall.size());
+    r.cells = static_cast<int>(std::max<std::size_t>(1, sim.world().wall.rings()));
     r.threads = sim.threads();
     r.steps = steps;
     r.pair_pass_s = sim.pairPassSeconds() - pair_pass0;
@@ -86,7 +99,7 @@ fs::path createDirectory(const std::string& option, const fs::path& dir) {
 }
 
 struct ThroughputArgs {
-    bool quick = false;
+    bool quick = false, tissue_only = false;
     int repeat = 1;
     std::string out, results, machine;
 };
@@ -104,21 +117,35 @@ int throughput(const ThroughputArgs& a) {
     std::ostringstream header, csv;  // csv: the rows
     header << "n_fluid,threads,particle_steps_per_s,ns_per_pair,steps,wall_s,fluid_pairs,speedup";
     for (int p = 0; p < kPhaseCount; ++p) header << ",share_" << phaseName(static_cast<Phase>(p));
-    header << ",share_pair_pass,worker_lane_share";
+    header << ",share_pair_pass,worker_lane_share,scene,cells,n_wall";
     if (repeat > 1)
         std::printf("best of %d runs per row, 1 and 2 threads alternated (a single run scatters with the load)\n",
                     repeat);
     std::printf("%8s %8s %14s %9s %8s %8s  phase shares: predict neighbours density forces integrate transport "
                 "(pair pass, part of forces)\n",
                 "n_fluid", "threads", "part-steps/s", "ns/pair", "steps", "speedup");
-    const std::vector<std::pair<int, std::uint64_t>> runs =
-        quick ? std::vector<std::pair<int, std::uint64_t>>{{500, 1000}, {2000, 200}}
-              : std::vector<std::pair<int, std::uint64_t>>{{500, 5000}, {2000, 1500}, {8000, 400}};
-    for (const auto& [n, steps] : runs) {
+    // The single cell at three resolutions, then the tissue from 1 to 37 cells (its cost per particle-step should
+    // not grow with the cell count: every search and sum is local).
+    struct Point {
+        bool tissue;
+        int size;  // N_f of the cell, or the tissue's rings
+        std::uint64_t steps;
+    };
+    std::vector<Point> runs;
+    if (!a.tissue_only) {
+        if (quick) runs = {{false, 500, 1000}, {false, 2000, 200}};
+        else runs = {{false, 500, 5000}, {false, 2000, 1500}, {false, 8000, 400}};
+    }
+    if (!quick) {
+        const std::uint64_t tissue_steps[] = {3000, 600, 250, 120};
+        for (int rings = 0; rings <= 3; ++rings) runs.push_back({true, rings, tissue_steps[rings]});
+    }
+    double one_cell_s_per_particle_step = 0;  // the 1-cell tissue on one thread
+    for (const Point& pt : runs) {
         std::array<Result, 2> best;
         for (int rep = 0; rep < repeat; ++rep)
             for (int t = 0; t < 2; ++t) {
-                Result r = measure(n, t + 1, steps);
+                Result r = measure(pt.tissue ? tissueAt(pt.size, t + 1) : sceneAt(pt.size, t + 1), pt.steps);
                 if (rep == 0 || r.wall_s < best[static_cast<std::size_t>(t)].wall_s)
                     best[static_cast<std::size_t>(t)] = std::move(r);
             }
@@ -133,13 +160,16 @@ int throughput(const ThroughputArgs& a) {
             for (double s : r.phase_s) total += s;
             csv << r.n_fluid << ',' << r.threads << ',' << pps << ',' << ns_pair << ',' << r.steps << ',' << r.wall_s
                 << ',' << r.pairs << ',' << speedup;
+            if (pt.tissue)
+                std::printf("tissue, %d cells, N_w = %d:\n", r.cells, r.n_wall);
             std::printf("%8d %8d %14.4g %9.3g %8llu %8.2f  ", r.n_fluid, r.threads, pps, ns_pair,
                         static_cast<unsigned long long>(r.steps), speedup);
             for (double s : r.phase_s) {
                 csv << ',' << s / total;
                 std::printf(" %5.1f%%", 100 * s / total);
             }
-            csv << ',' << r.pair_pass_s / total << ',' << r.worker_lane_share << '\n';
+            csv << ',' << r.pair_pass_s / total << ',' << r.worker_lane_share << ',' << (pt.tissue ? "tissue" : "cell")
+                << ',' << r.cells << ',' << r.n_wall << '\n';
             std::printf("  (%4.1f%%)", 100 * r.pair_pass_s / total);
             if (r.threads > 1) std::printf("  worker ran %.0f%% of the lanes", 100 * r.worker_lane_share);
             std::printf("\n");
@@ -151,6 +181,14 @@ int throughput(const ThroughputArgs& a) {
                 for (const auto& [name, s] : r.effect_s)
                     if (s * per_step_us >= 0.05) std::printf(", %s %.1f", name.c_str(), s * per_step_us);
                 std::printf("\n");
+            }
+            if (pt.tissue) {
+                // Linear scaling: the cost of one particle-step against the one-cell tissue's (one thread).
+                const double s_ps = r.wall_s / (r.n_fluid * static_cast<double>(r.steps));
+                if (r.cells == 1 && threads == 1) one_cell_s_per_particle_step = s_ps;
+                if (one_cell_s_per_particle_step > 0)
+                    std::printf("%8s ns per particle-step %.1f, %.2f x the 1-cell tissue on one thread\n", "",
+                                1e9 * s_ps, s_ps / one_cell_s_per_particle_step);
             }
         }
     }
@@ -183,8 +221,9 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     CLI::App* rim_command = nullptr;
     const std::function<int()> rim = addBenchRimCommand(*bench, rim_command);
     auto args = std::make_shared<ThroughputArgs>();
-    CLI::App* tp = bench->add_subcommand("throughput", "full cell step at N_f = 500, 2000, 8000: particle-steps per second");
-    tp->add_flag("--quick", args->quick, "two short points (CI)");
+    CLI::App* tp = bench->add_subcommand("throughput", "full cell step at N_f = 500, 2000, 8000 and the tissue of 1-37 cells: particle-steps per second");
+    tp->add_flag("--quick", args->quick, "two short points of the single cell (CI)");
+    tp->add_flag("--tissue", args->tissue_only, "only the tissue rows: tissue_fresh with 1, 7, 19, 37 cells");
     tp->add_option("--repeat", args->repeat, "runs per row, the fastest kept (1 and 2 threads alternated)")
         ->capture_default_str()
         ->check(CLI::Range(1, 100));

@@ -292,22 +292,69 @@ void NeighbourSearch::buildWallPairs(World& world, double cutoff_m) {
     auto& p = world.wall_pairs;
     const std::size_t n = w.size();
     const double c2 = cutoff_m * cutoff_m;
-    // The ring has O(100-1000) beads and is rebuilt rarely: a direct double loop is cheaper than a grid here.
-    // Bead k is tested against the n - k - 2 beads above it, so the first lane takes k < n (1 - 1/sqrt 2), half
-    // the tests; the lanes' pairs are joined in k order, the list of one pass.
-    const std::size_t split = static_cast<std::size_t>(static_cast<double>(n) * (1.0 - 1.0 / std::sqrt(2.0)));
+    // A cell grid of the beads (cell side >= the cutoff, so a bead's partners lie in its 3 x 3 cells): a tissue
+    // has thousands of beads, and a direct double loop would grow with their square. Each bead's partners
+    // above it are sorted, so the list is the one a double loop over k < l gives: (k, l) in ascending order.
+    double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+    if (n > 0) {
+        const auto [xlo, xhi] = std::minmax_element(w.x.begin(), w.x.end());
+        const auto [ylo, yhi] = std::minmax_element(w.y.begin(), w.y.end());
+        xmin = *xlo;
+        xmax = *xhi;
+        ymin = *ylo;
+        ymax = *yhi;
+    }
+    double cell = cutoff_m;
+    // At most a few cells per bead, as the fluid grid: a larger cell loses no pair.
+    const double max_cells = 4.0 * static_cast<double>(n) + 1024.0;
+    const double span_x = xmax - xmin, span_y = ymax - ymin;
+    if ((span_x / cell + 1) * (span_y / cell + 1) > max_cells)
+        cell = std::max(cell, std::sqrt(span_x * span_y / max_cells) + std::max(span_x, span_y) / max_cells);
+    const int nx = std::max(1, static_cast<int>(std::floor(span_x / cell)) + 1);
+    const int ny = std::max(1, static_cast<int>(std::floor(span_y / cell)) + 1);
+    const std::size_t ncell = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+    wall_cell_start_.assign(ncell + 1, 0);
+    wall_bead_cell_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const int cx = std::clamp(static_cast<int>((w.x[k] - xmin) / cell), 0, nx - 1);
+        const int cy = std::clamp(static_cast<int>((w.y[k] - ymin) / cell), 0, ny - 1);
+        wall_bead_cell_[k] = static_cast<std::uint32_t>(cy * nx + cx);
+        ++wall_cell_start_[wall_bead_cell_[k] + 1];
+    }
+    for (std::size_t c = 0; c < ncell; ++c) wall_cell_start_[c + 1] += wall_cell_start_[c];
+    wall_cell_beads_.resize(n);
+    {
+        std::vector<std::uint32_t> fill(wall_cell_start_.begin(), wall_cell_start_.end() - 1);
+        for (std::size_t k = 0; k < n; ++k) wall_cell_beads_[fill[wall_bead_cell_[k]]++] = static_cast<std::uint32_t>(k);
+    }
+    // The lanes take the beads below and above n/2 (each bead's search costs about the same) and are joined in
+    // k order.
+    const std::size_t split = n / 2;
     auto search = [&](int lane) {
         std::vector<std::uint32_t>&kk = wall_lane_k_[lane], &ll = wall_lane_l_[lane];
+        std::vector<std::uint32_t>& found = wall_found_[lane];
         kk.clear();
         ll.clear();
         for (std::size_t k = lane == 0 ? 0 : split; k < (lane == 0 ? split : n); ++k) {
-            for (std::size_t l = k + 1; l < n; ++l) {
-                if (l == w.next(k) || k == w.next(l)) continue;  // bonded along a ring (also across its closure)
-                const double dx = w.x[k] - w.x[l], dy = w.y[k] - w.y[l];
-                if (dx * dx + dy * dy < c2) {
-                    kk.push_back(static_cast<std::uint32_t>(k));
-                    ll.push_back(static_cast<std::uint32_t>(l));
+            const int cx = static_cast<int>(wall_bead_cell_[k] % static_cast<std::uint32_t>(nx));
+            const int cy = static_cast<int>(wall_bead_cell_[k] / static_cast<std::uint32_t>(nx));
+            found.clear();
+            for (int oy = std::max(0, cy - 1); oy <= std::min(ny - 1, cy + 1); ++oy)
+                for (int ox = std::max(0, cx - 1); ox <= std::min(nx - 1, cx + 1); ++ox) {
+                    const std::size_t o = static_cast<std::size_t>(oy) * static_cast<std::size_t>(nx) +
+                                          static_cast<std::size_t>(ox);
+                    for (std::uint32_t t = wall_cell_start_[o]; t < wall_cell_start_[o + 1]; ++t) {
+                        const std::uint32_t l = wall_cell_beads_[t];
+                        if (l <= k) continue;
+                        if (l == w.next(k) || k == w.next(l)) continue;  // bonded along a ring (also its closure)
+                        const double dx = w.x[k] - w.x[l], dy = w.y[k] - w.y[l];
+                        if (dx * dx + dy * dy < c2) found.push_back(l);
+                    }
                 }
+            std::sort(found.begin(), found.end());
+            for (std::uint32_t l : found) {
+                kk.push_back(static_cast<std::uint32_t>(k));
+                ll.push_back(l);
             }
         }
     };

@@ -65,7 +65,9 @@ private:
         std::vector<std::uint32_t> force_fluid, force_centre, near_fluid, near_centre;
     };
     ContactLane contact_lane_[2];
-    std::vector<std::uint32_t> wall_lane_k_[2], wall_lane_l_[2];
+    std::vector<std::uint32_t> wall_lane_k_[2], wall_lane_l_[2], wall_found_[2];
+    // Cell grid of the wall beads for the wall pairs, reused between builds.
+    std::vector<std::uint32_t> wall_cell_start_, wall_cell_beads_, wall_bead_cell_;
     PairBlockBuilder block_builder_;
     // The contact pairs (fluid particle, centre) of each half of the fluid, so that each thread flags its half
     // from its own pairs instead of every thread reading the whole list; taken from the list after each
