@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -53,6 +54,8 @@ struct Result {
     int n_fluid = 0, n_wall = 0, cells = 1, threads = 1;
     std::uint64_t steps = 0;
     double wall_s = 0, pairs = 0, pair_pass_s = 0;
+    double cpu_s = 0;  // CPU time of the process over the timed steps [s]: on a shared machine, with one thread,
+                       // the cost of the steps without the time other work took the core
     std::uint64_t rebuilds = 0;  // neighbour list rebuilds during the timed steps
     double worker_lane_share = 0;  // lanes of the pair pass the worker thread ran (the caller ran the rest)
     std::array<double, kPhaseCount> phase_s{};
@@ -69,6 +72,7 @@ Result measure(Scene scene, std::uint64_t steps) {
     for (const auto& e : sim.effectStats()) effect0.push_back(e.seconds);
     double pairs = 0;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     for (std::uint64_t i = 0; i < steps; ++i) {
         sim.step();
         pairs += static_cast<double>(sim.activeFluidPairs());
@@ -84,6 +88,7 @@ Result measure(Scene scene, std::uint64_t steps) {
     if (const WorkerPool* pool = sim.pool(); pool && pool->lanesRun() > 0)
         r.worker_lane_share = static_cast<double>(pool->lanesRunByWorkers()) / static_cast<double>(pool->lanesRun());
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     r.pairs = pairs / static_cast<double>(steps);
     for (int p = 0; p < kPhaseCount; ++p) r.phase_s[p] = sim.phaseSeconds()[p] - phases0[p];
     for (std::size_t i = 0; i < sim.effectStats().size(); ++i)
@@ -117,7 +122,7 @@ int throughput(const ThroughputArgs& a) {
     std::ostringstream header, csv;  // csv: the rows
     header << "n_fluid,threads,particle_steps_per_s,ns_per_pair,steps,wall_s,fluid_pairs,speedup";
     for (int p = 0; p < kPhaseCount; ++p) header << ",share_" << phaseName(static_cast<Phase>(p));
-    header << ",share_pair_pass,worker_lane_share,scene,cells,n_wall";
+    header << ",share_pair_pass,worker_lane_share,scene,cells,n_wall,cpu_s";
     if (repeat > 1)
         std::printf("best of %d runs per row, 1 and 2 threads alternated (a single run scatters with the load)\n",
                     repeat);
@@ -169,7 +174,7 @@ int throughput(const ThroughputArgs& a) {
                 std::printf(" %5.1f%%", 100 * s / total);
             }
             csv << ',' << r.pair_pass_s / total << ',' << r.worker_lane_share << ',' << (pt.tissue ? "tissue" : "cell")
-                << ',' << r.cells << ',' << r.n_wall << '\n';
+                << ',' << r.cells << ',' << r.n_wall << ',' << r.cpu_s << '\n';
             std::printf("  (%4.1f%%)", 100 * r.pair_pass_s / total);
             if (r.threads > 1) std::printf("  worker ran %.0f%% of the lanes", 100 * r.worker_lane_share);
             std::printf("\n");
@@ -185,10 +190,11 @@ int throughput(const ThroughputArgs& a) {
             if (pt.tissue) {
                 // Linear scaling: the cost of one particle-step against the one-cell tissue's (one thread).
                 const double s_ps = r.wall_s / (r.n_fluid * static_cast<double>(r.steps));
+                const double cpu_ps = r.cpu_s / (r.n_fluid * static_cast<double>(r.steps));
                 if (r.cells == 1 && threads == 1) one_cell_s_per_particle_step = s_ps;
                 if (one_cell_s_per_particle_step > 0)
-                    std::printf("%8s ns per particle-step %.1f, %.2f x the 1-cell tissue on one thread\n", "",
-                                1e9 * s_ps, s_ps / one_cell_s_per_particle_step);
+                    std::printf("%8s ns per particle-step %.1f (CPU %.1f), %.2f x the 1-cell tissue on one thread\n",
+                                "", 1e9 * s_ps, 1e9 * cpu_ps, s_ps / one_cell_s_per_particle_step);
             }
         }
     }

@@ -432,32 +432,68 @@ void NeighbourSearch::flagNearWallHalf(World& world, int half) const {
     const std::uint32_t n = static_cast<std::uint32_t>(f.size());
     const std::uint32_t first = half == 0 ? 0 : n / 2, last = half == 0 ? n / 2 : n;
     std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
+    for (const std::uint32_t a : near_always_[half]) f.near_wall[a] = 1;
     for (const NearPair& q : near_pairs_[half]) flagPair(world, lim * lim, q.fluid, q.centre);
+}
+
+void NeighbourSearch::splitNearPairs(const World& world, int half) {
+    // A pair that was closer than 2h - skin at the build stays within 2h until the next rebuild (each end moves
+    // at most skin/2 before one, a virtual bead as its two beads): its particle is flagged without a test, and its
+    // other pairs are dropped. The factor below 1 keeps the bound strict through the round-off of these
+    // distances (1e-16), so the flags are the ones the test of every pair gives.
+    const auto& f = world.fluid;
+    const auto& w = world.wall;
+    const auto& p = world.contact_pairs;
+    const std::uint32_t n = static_cast<std::uint32_t>(f.size());
+    const std::uint32_t first = half == 0 ? 0 : n / 2, last = half == 0 ? n / 2 : n;
+    const std::size_t nw = w.size();
+    const double inner = 2.0 * world.smoothing_length_m - skin_m_;
+    const bool have_reference =
+        valid_ && fluid_x0_.size() == f.size() && wall_x0_.size() == nw && world.smoothing_length_m == built_h_m_;
+    const double always2 = have_reference && inner > 0 ? inner * inner * (1.0 - 1e-9) : -1.0;
+    std::vector<NearPair>& mine = near_pairs_[half];
+    std::vector<std::uint32_t>& always = near_always_[half];
+    mine.clear();
+    always.clear();
+    for (std::size_t q = 0; q < p.fluid.size(); ++q) {
+        const std::uint32_t a = p.fluid[q], c = p.centre[q];
+        if (a < first || a >= last) continue;
+        if (always2 > 0) {
+            double cx, cy;
+            if (c < nw) {
+                cx = wall_x0_[c];
+                cy = wall_y0_[c];
+            } else {
+                const std::size_t k = c - nw, k1 = w.next(k);
+                cx = 0.5 * (wall_x0_[k] + wall_x0_[k1]);
+                cy = 0.5 * (wall_y0_[k] + wall_y0_[k1]);
+            }
+            const double dx = fluid_x0_[a] - cx, dy = fluid_y0_[a] - cy;
+            if (dx * dx + dy * dy < always2) {
+                if (!near_mark_[a]) always.push_back(a);
+                near_mark_[a] = 1;
+                continue;
+            }
+        }
+        mine.push_back({a, c});
+    }
+    // Pairs of particles flagged anyway need no test; the marks are cleared for the next split.
+    mine.erase(std::remove_if(mine.begin(), mine.end(), [&](const NearPair& q) { return near_mark_[q.fluid] != 0; }),
+               mine.end());
+    for (const std::uint32_t a : always) near_mark_[a] = 0;
 }
 
 void NeighbourSearch::refreshNearWall(World& world) {
     auto& f = world.fluid;
     f.near_wall.resize(f.size());
-    const double lim = 2.0 * world.smoothing_length_m;
-    const auto& p = world.contact_pairs;
     const std::uint32_t n = static_cast<std::uint32_t>(f.size());
-    if (!splitNearWall(world)) {  // one pass over the list
-        std::fill(f.near_wall.begin(), f.near_wall.end(), std::uint8_t{0});
-        for (std::size_t q = 0; q < p.fluid.size(); ++q) flagPair(world, lim * lim, p.fluid[q], p.centre[q]);
-        return;
-    }
-    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves), from that half's pairs,
-    // which the same thread takes from the list after a rebuild or load.
+    // Each half of the fluid flagged (on two threads by the thread that owns it, WorkerPool::forHalves) from that
+    // half's pairs, which the same thread takes from the list after a rebuild or load.
     const bool stale = near_pairs_stale_;
     near_pairs_stale_ = false;
+    if (stale) near_mark_.assign(f.size(), 0);
     WorkerPool::forHalves(world.pool, n, [&](int half) {
-        const std::uint32_t first = half == 0 ? 0 : n / 2, last = half == 0 ? n / 2 : n;
-        std::vector<NearPair>& mine = near_pairs_[half];
-        if (stale) {
-            mine.clear();
-            for (std::size_t q = 0; q < p.fluid.size(); ++q)
-                if (p.fluid[q] >= first && p.fluid[q] < last) mine.push_back({p.fluid[q], p.centre[q]});
-        }
+        if (stale) splitNearPairs(world, half);
         flagNearWallHalf(world, half);
     });
 }

@@ -76,6 +76,9 @@ private:
         std::uint32_t fluid, centre;
     };
     std::vector<NearPair> near_pairs_[2];
+    std::vector<std::uint32_t> near_always_[2];  // each half's particles within 2h of a centre until the rebuild
+    std::vector<std::uint8_t> near_mark_;        // scratch of the split, all zero between splits
+    void splitNearPairs(const World& world, int half);
     bool near_pairs_stale_ = true;
 };
 
