@@ -47,6 +47,15 @@ public:
         if (s < s_lin_) return phi_lin_ + slope_lin_ * (s_lin_ - s);
         return ljShape(r0_m_ * inv_r, p1_, p2_) - shift_;
     }
+    // The same for exponents known when compiling (the caller checks p1(), p2()): the same operations, unrolled.
+    template <int P1, int P2>
+    double forceOverF0(double r_m, double inv_r) const {
+        const double s = r_m * inv_r0_;
+        if (s < s_lin_) return phi_lin_ + slope_lin_ * (s_lin_ - s);
+        return ljShape(r0_m_ * inv_r, P1, P2) - shift_;
+    }
+    int p1() const { return p1_; }
+    int p2() const { return p2_; }
 
 private:
     double r0_m_, inv_r0_;

@@ -83,6 +83,13 @@ private:
     // and virtual bead (vx, vy) force arrays [N].
     void pairForces(World& world, std::uint32_t first, std::uint32_t last, double* bx, double* by, double* vx,
                     double* vy) const {
+        // The default exponents (12, 4) with their powers unrolled: the same arithmetic without the loops.
+        if (law_.p1() == 12 && law_.p2() == 4) pairForcesWith<12, 4>(world, first, last, bx, by, vx, vy);
+        else pairForcesWith<0, 0>(world, first, last, bx, by, vx, vy);
+    }
+    template <int P1, int P2>  // P1 = 0: the law's exponents
+    void pairForcesWith(World& world, std::uint32_t first, std::uint32_t last, double* bx, double* by, double* vx,
+                        double* vy) const {
         auto& f = world.fluid;
         const auto& w = world.wall;
         const auto& v = world.virt;
@@ -101,7 +108,7 @@ private:
             const double r2 = dx * dx + dy * dy;
             if (r2 >= rc2 || r2 == 0.0) continue;
             const double r = std::sqrt(r2), inv_r = 1.0 / r;
-            const double mag = f0_N_ * law_.forceOverF0(r, inv_r);
+            const double mag = f0_N_ * (P1 > 0 ? law_.forceOverF0<P1, P2>(r, inv_r) : law_.forceOverF0(r, inv_r));
             const double fx = mag * dx * inv_r, fy = mag * dy * inv_r;
             f.fx[a] += fx;
             f.fy[a] += fy;
