@@ -98,20 +98,25 @@ private:
         const double rc2 = rc_m_ * rc_m_;
         // Only the pairs that were within r_c + skin at the rebuild can be within r_c now.
         const std::size_t n = p.forcePairs();
+        // The arrays as local pointers: a store through a double* cannot change them, so they stay in registers.
+        const std::uint32_t *pair_fluid = p.fluid.data(), *pair_centre = p.centre.data();
+        const double *fx_m = f.x.data(), *fy_m = f.y.data(), *wx = w.x.data(), *wy = w.y.data();
+        const double *vx_m = v.x.data(), *vy_m = v.y.data();
+        double *ffx = f.fx.data(), *ffy = f.fy.data();
         for (std::size_t q = 0; q < n; ++q) {
-            const std::uint32_t a = p.fluid[q], c = p.centre[q];
+            const std::uint32_t a = pair_fluid[q], c = pair_centre[q];
             if (a < first || a >= last) continue;
             const bool is_bead = c < nw;
-            const double cx = is_bead ? w.x[c] : v.x[c - nw];
-            const double cy = is_bead ? w.y[c] : v.y[c - nw];
-            const double dx = f.x[a] - cx, dy = f.y[a] - cy;
+            const double cx = is_bead ? wx[c] : vx_m[c - nw];
+            const double cy = is_bead ? wy[c] : vy_m[c - nw];
+            const double dx = fx_m[a] - cx, dy = fy_m[a] - cy;
             const double r2 = dx * dx + dy * dy;
             if (r2 >= rc2 || r2 == 0.0) continue;
             const double r = std::sqrt(r2), inv_r = 1.0 / r;
             const double mag = f0_N_ * (P1 > 0 ? law_.forceOverF0<P1, P2>(r, inv_r) : law_.forceOverF0(r, inv_r));
             const double fx = mag * dx * inv_r, fy = mag * dy * inv_r;
-            f.fx[a] += fx;
-            f.fy[a] += fy;
+            ffx[a] += fx;
+            ffy[a] += fy;
             if (is_bead) {
                 bx[c] -= fx;
                 by[c] -= fy;
