@@ -292,22 +292,69 @@ void NeighbourSearch::buildWallPairs(World& world, double cutoff_m) {
     auto& p = world.wall_pairs;
     const std::size_t n = w.size();
     const double c2 = cutoff_m * cutoff_m;
-    // The ring has O(100-1000) beads and is rebuilt rarely: a direct double loop is cheaper than a grid here.
-    // Bead k is tested against the n - k - 2 beads above it, so the first lane takes k < n (1 - 1/sqrt 2), half
-    // the tests; the lanes' pairs are joined in k order, the list of one pass.
-    const std::size_t split = static_cast<std::size_t>(static_cast<double>(n) * (1.0 - 1.0 / std::sqrt(2.0)));
+    // A cell grid of the beads (cell side >= the cutoff, so a bead's partners lie in its 3 x 3 cells): a tissue
+    // has thousands of beads, and a direct double loop would grow with their square. Each bead's partners
+    // above it are sorted, so the list is the one a double loop over k < l gives: (k, l) in ascending order.
+    double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+    if (n > 0) {
+        const auto [xlo, xhi] = std::minmax_element(w.x.begin(), w.x.end());
+        const auto [ylo, yhi] = std::minmax_element(w.y.begin(), w.y.end());
+        xmin = *xlo;
+        xmax = *xhi;
+        ymin = *ylo;
+        ymax = *yhi;
+    }
+    double cell = cutoff_m;
+    // At most a few cells per bead, as the fluid grid: a larger cell loses no pair.
+    const double max_cells = 4.0 * static_cast<double>(n) + 1024.0;
+    const double span_x = xmax - xmin, span_y = ymax - ymin;
+    if ((span_x / cell + 1) * (span_y / cell + 1) > max_cells)
+        cell = std::max(cell, std::sqrt(span_x * span_y / max_cells) + std::max(span_x, span_y) / max_cells);
+    const int nx = std::max(1, static_cast<int>(std::floor(span_x / cell)) + 1);
+    const int ny = std::max(1, static_cast<int>(std::floor(span_y / cell)) + 1);
+    const std::size_t ncell = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+    wall_cell_start_.assign(ncell + 1, 0);
+    wall_bead_cell_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const int cx = std::clamp(static_cast<int>((w.x[k] - xmin) / cell), 0, nx - 1);
+        const int cy = std::clamp(static_cast<int>((w.y[k] - ymin) / cell), 0, ny - 1);
+        wall_bead_cell_[k] = static_cast<std::uint32_t>(cy * nx + cx);
+        ++wall_cell_start_[wall_bead_cell_[k] + 1];
+    }
+    for (std::size_t c = 0; c < ncell; ++c) wall_cell_start_[c + 1] += wall_cell_start_[c];
+    wall_cell_beads_.resize(n);
+    {
+        std::vector<std::uint32_t> fill(wall_cell_start_.begin(), wall_cell_start_.end() - 1);
+        for (std::size_t k = 0; k < n; ++k) wall_cell_beads_[fill[wall_bead_cell_[k]]++] = static_cast<std::uint32_t>(k);
+    }
+    // The lanes take the beads below and above n/2 (each bead's search costs about the same) and are joined in
+    // k order.
+    const std::size_t split = n / 2;
     auto search = [&](int lane) {
         std::vector<std::uint32_t>&kk = wall_lane_k_[lane], &ll = wall_lane_l_[lane];
+        std::vector<std::uint32_t>& found = wall_found_[lane];
         kk.clear();
         ll.clear();
         for (std::size_t k = lane == 0 ? 0 : split; k < (lane == 0 ? split : n); ++k) {
-            for (std::size_t l = k + 1; l < n; ++l) {
-                if (l == w.next(k) || k == w.next(l)) continue;  // bonded along a ring (also across its closure)
-                const double dx = w.x[k] - w.x[l], dy = w.y[k] - w.y[l];
-                if (dx * dx + dy * dy < c2) {
-                    kk.push_back(static_cast<std::uint32_t>(k));
-                    ll.push_back(static_cast<std::uint32_t>(l));
+            const int cx = static_cast<int>(wall_bead_cell_[k] % static_cast<std::uint32_t>(nx));
+            const int cy = static_cast<int>(wall_bead_cell_[k] / static_cast<std::uint32_t>(nx));
+            found.clear();
+            for (int oy = std::max(0, cy - 1); oy <= std::min(ny - 1, cy + 1); ++oy)
+                for (int ox = std::max(0, cx - 1); ox <= std::min(nx - 1, cx + 1); ++ox) {
+                    const std::size_t o = static_cast<std::size_t>(oy) * static_cast<std::size_t>(nx) +
+                                          static_cast<std::size_t>(ox);
+                    for (std::uint32_t t = wall_cell_start_[o]; t < wall_cell_start_[o + 1]; ++t) {
+                        const std::uint32_t l = wall_cell_beads_[t];
+                        if (l <= k) continue;
+                        if (l == w.next(k) || k == w.next(l)) continue;  // bonded along a ring (also its closure)
+                        const double dx = w.x[k] - w.x[l], dy = w.y[k] - w.y[l];
+                        if (dx * dx + dy * dy < c2) found.push_back(l);
+                    }
                 }
+            std::sort(found.begin(), found.end());
+            for (std::uint32_t l : found) {
+                kk.push_back(static_cast<std::uint32_t>(k));
+                ll.push_back(l);
             }
         }
     };
@@ -385,32 +432,68 @@ void NeighbourSearch::flagNearWallHalf(World& world, int half) const {
     const std::uint32_t n = static_cast<std::uint32_t>(f.size());
     const std::uint32_t first = half == 0 ? 0 : n / 2, last = half == 0 ? n / 2 : n;
     std::fill(f.near_wall.begin() + first, f.near_wall.begin() + last, std::uint8_t{0});
+    for (const std::uint32_t a : near_always_[half]) f.near_wall[a] = 1;
     for (const NearPair& q : near_pairs_[half]) flagPair(world, lim * lim, q.fluid, q.centre);
+}
+
+void NeighbourSearch::splitNearPairs(const World& world, int half) {
+    // A pair that was closer than 2h - skin at the build stays within 2h until the next rebuild (each end moves
+    // at most skin/2 before one, a virtual bead as its two beads): its particle is flagged without a test, and its
+    // other pairs are dropped. The factor below 1 keeps the bound strict through the round-off of these
+    // distances (1e-16), so the flags are the ones the test of every pair gives.
+    const auto& f = world.fluid;
+    const auto& w = world.wall;
+    const auto& p = world.contact_pairs;
+    const std::uint32_t n = static_cast<std::uint32_t>(f.size());
+    const std::uint32_t first = half == 0 ? 0 : n / 2, last = half == 0 ? n / 2 : n;
+    const std::size_t nw = w.size();
+    const double inner = 2.0 * world.smoothing_length_m - skin_m_;
+    const bool have_reference =
+        valid_ && fluid_x0_.size() == f.size() && wall_x0_.size() == nw && world.smoothing_length_m == built_h_m_;
+    const double always2 = have_reference && inner > 0 ? inner * inner * (1.0 - 1e-9) : -1.0;
+    std::vector<NearPair>& mine = near_pairs_[half];
+    std::vector<std::uint32_t>& always = near_always_[half];
+    mine.clear();
+    always.clear();
+    for (std::size_t q = 0; q < p.fluid.size(); ++q) {
+        const std::uint32_t a = p.fluid[q], c = p.centre[q];
+        if (a < first || a >= last) continue;
+        if (always2 > 0) {
+            double cx, cy;
+            if (c < nw) {
+                cx = wall_x0_[c];
+                cy = wall_y0_[c];
+            } else {
+                const std::size_t k = c - nw, k1 = w.next(k);
+                cx = 0.5 * (wall_x0_[k] + wall_x0_[k1]);
+                cy = 0.5 * (wall_y0_[k] + wall_y0_[k1]);
+            }
+            const double dx = fluid_x0_[a] - cx, dy = fluid_y0_[a] - cy;
+            if (dx * dx + dy * dy < always2) {
+                if (!near_mark_[a]) always.push_back(a);
+                near_mark_[a] = 1;
+                continue;
+            }
+        }
+        mine.push_back({a, c});
+    }
+    // Pairs of particles flagged anyway need no test; the marks are cleared for the next split.
+    mine.erase(std::remove_if(mine.begin(), mine.end(), [&](const NearPair& q) { return near_mark_[q.fluid] != 0; }),
+               mine.end());
+    for (const std::uint32_t a : always) near_mark_[a] = 0;
 }
 
 void NeighbourSearch::refreshNearWall(World& world) {
     auto& f = world.fluid;
     f.near_wall.resize(f.size());
-    const double lim = 2.0 * world.smoothing_length_m;
-    const auto& p = world.contact_pairs;
     const std::uint32_t n = static_cast<std::uint32_t>(f.size());
-    if (!splitNearWall(world)) {  // one pass over the list
-        std::fill(f.near_wall.begin(), f.near_wall.end(), std::uint8_t{0});
-        for (std::size_t q = 0; q < p.fluid.size(); ++q) flagPair(world, lim * lim, p.fluid[q], p.centre[q]);
-        return;
-    }
-    // Each half of the fluid flagged by the thread that owns it (WorkerPool::forHalves), from that half's pairs,
-    // which the same thread takes from the list after a rebuild or load.
+    // Each half of the fluid flagged (on two threads by the thread that owns it, WorkerPool::forHalves) from that
+    // half's pairs, which the same thread takes from the list after a rebuild or load.
     const bool stale = near_pairs_stale_;
     near_pairs_stale_ = false;
+    if (stale) near_mark_.assign(f.size(), 0);
     WorkerPool::forHalves(world.pool, n, [&](int half) {
-        const std::uint32_t first = half == 0 ? 0 : n / 2, last = half == 0 ? n / 2 : n;
-        std::vector<NearPair>& mine = near_pairs_[half];
-        if (stale) {
-            mine.clear();
-            for (std::size_t q = 0; q < p.fluid.size(); ++q)
-                if (p.fluid[q] >= first && p.fluid[q] < last) mine.push_back({p.fluid[q], p.centre[q]});
-        }
+        if (stale) splitNearPairs(world, half);
         flagNearWallHalf(world, half);
     });
 }
