@@ -3,7 +3,7 @@ set(CELLSIM_APP_SOURCES main.cpp command_line.cpp command_status.cpp option_chec
   child_process.cpp state_overrides.cpp cmd_run.cpp cmd_list.cpp cmd_sweep.cpp cmd_bench.cpp cmd_bench_accuracy.cpp cmd_bench_rim.cpp
   cmd_compress.cpp cmd_validate.cpp machine_info.cpp scene_paths.cpp progress.cpp)
 if(CELLSIM_WITH_GL)
-  list(APPEND CELLSIM_APP_SOURCES cmd_render.cpp frame_export.cpp frame_manifest.cpp main_job.cpp)
+  list(APPEND CELLSIM_APP_SOURCES cmd_render.cpp frame_export.cpp frame_manifest.cpp fresh_end_figure.cpp main_job.cpp)
 endif()
 add_executable(cellsim ${CELLSIM_APP_SOURCES})
 # The same command line without main(), for the command-line fuzzer (tests/fuzz/fuzz_cli.cpp).

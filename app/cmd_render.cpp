@@ -1,5 +1,6 @@
 // cellsim render: a scene run headless with PNG frames scheduled by simulated time and a manifest;
-// cellsim figure3: the paper's figure 3, a fresh and a strongly dried cell side by side at the same scale.
+// cellsim figure3: the paper's figure 3, a fresh and a strongly dried cell (or tissue) side by side at the same
+// scale: the fresh reference and the end of one scene's protocol (--scene), or the end states of two scenes.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,11 +9,15 @@
 #include <memory>
 #include <sstream>
 #include <thread>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "app/command_status.hpp"
 #include "app/commands.hpp"
 #include "app/frame_export.hpp"
 #include "app/frame_manifest.hpp"
+#include "app/fresh_end_figure.hpp"
 #include "app/option_checks.hpp"
 #include "app/output_folder.hpp"
 #include "app/progress.hpp"
@@ -250,41 +255,78 @@ Snapshot steadySnapshot(const std::string& scene_name) {
 }
 
 struct FigureArgs {
-    std::string out, size = "1024x1024", field = "pressure", fresh = "fresh_cell", dried = "drying_cell";
+    std::string out, size = "1024x1024", field = "pressure", fresh = "fresh_cell", dried = "drying_cell", scene;
+    std::vector<std::string> params;  // overrides of --scene
 };
+
+// The --scene scene with its overrides; it must set a fresh reference, the left panel.
+Scene figureScene(const FigureArgs& a) {
+    Scene scene = loadScene(resolveScene(a.scene));
+    for (const auto& p : a.params) applyOverride(scene, p);
+    bool fresh = false;
+    for (const auto& st : scene.stages) fresh = fresh || st.fresh_reference;
+    if (!fresh)
+        throw InputError(scene.path + ": no [[stage]] sets fresh_reference = true, so figure3 --scene has no fresh "
+                         "state to show (give --fresh and --dried for two scenes' end states)");
+    return scene;
+}
+
+// One run of `scene_name` through its protocol: the snapshot at its fresh reference and its end snapshot.
+std::pair<Snapshot, Snapshot> freshAndEnd(Scene scene) {
+    const std::string scene_name = scene.name;
+    Runner runner(std::move(scene));
+    FreshCapture fresh;
+    Progress progress("figure3 " + runner.sim().scene().name);
+    const std::size_t n = runner.sim().scene().stages.size();
+    while (runner.advance(RunTarget{-1, true})) {
+        fresh.observe(runner);
+        progress.update(static_cast<double>(runner.protocol().stageIndex()) / static_cast<double>(n),
+                        "stage " + std::to_string(std::min(runner.protocol().stageIndex() + 1, n)) + "/" +
+                            std::to_string(n));
+    }
+    progress.finish();
+    if (!runner.healthy()) throw RunUnstable(scene_name + ": " + runner.failure().message);
+    fresh.observe(runner);
+    if (!fresh.have) throw RunUnstable(scene_name + ": the protocol ended without its fresh reference state");
+    return {fresh.snapshot, runner.snapshot()};
+}
 
 int figure3(const FigureArgs& a) {
     render::RenderOptions options;
     parseSize(a.size, options.width_px, options.height_px);
     options.field = fieldFromName(a.field);
-    for (const std::string& name : {a.fresh, a.dried}) Simulation check{loadScene(resolveScene(name))};  // both valid before the runs
+    if (a.scene.empty() && !a.params.empty()) throw InputError("--param applies to --scene only");
+    if (a.scene.empty())
+        for (const std::string& name : {a.fresh, a.dried}) Simulation check{loadScene(resolveScene(name))};  // valid before the runs
+    else
+        Simulation check{figureScene(a)};
     OutputFolder folder(a.out, "figure3");
     const auto start = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "figure3: running %s and %s to steady state (two threads)...\n", a.fresh.c_str(), a.dried.c_str());
     Snapshot fresh, dried;
-    std::string error;
-    std::thread t([&] {
-        try {
-            dried = steadySnapshot(a.dried);
-        } catch (const std::exception& e) {
-            error = e.what();
-        }
-    });
-    fresh = steadySnapshot(a.fresh);
-    t.join();
-    if (!error.empty()) throw RunUnstable(error);
-    render::HeadlessRenderer renderer;
-    const render::RenderOptions shared = render::sharedPanelOptions(fresh, dried, options);
-    const fs::path out(a.out);
-    render::writePngAtomic(out / "fresh.png", options.width_px, options.height_px, renderer.renderRGBA(fresh, shared));
-    render::writePngAtomic(out / "dried.png", options.width_px, options.height_px, renderer.renderRGBA(dried, shared));
-    const render::RgbaImage both = render::renderSideBySide(renderer, fresh, dried, options, "(a) fresh", "(b) dried");
-    render::writePngAtomic(out / "figure3.png", both.width_px, both.height_px, both.rgba);
+    if (!a.scene.empty()) {
+        std::fprintf(stderr, "figure3: running %s through its protocol...\n", a.scene.c_str());
+        std::tie(fresh, dried) = freshAndEnd(figureScene(a));
+    } else {
+        std::fprintf(stderr, "figure3: running %s and %s to steady state (two threads)...\n", a.fresh.c_str(),
+                     a.dried.c_str());
+        std::string error;
+        std::thread t([&] {
+            try {
+                dried = steadySnapshot(a.dried);
+            } catch (const std::exception& e) {
+                error = e.what();
+            }
+        });
+        fresh = steadySnapshot(a.fresh);
+        t.join();
+        if (!error.empty()) throw RunUnstable(error);
+    }
+    const auto written = writeFreshEndFigure(fs::path(a.out), fresh, dried, options, true);
     std::fprintf(stderr, "figure3: fresh X/X0 %.3f, dried X/X0 %.3f, A/A0 %.3f; %.1f s wall\n", fresh.moisture_ratio,
                  dried.moisture_ratio, dried.area_ratio,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     folder.complete();
-    for (const char* f : {"fresh.png", "dried.png", "figure3.png"}) std::printf("wrote %s\n", (out / f).c_str());
+    for (const auto& f : written) std::printf("wrote %s\n", f.c_str());
     return 0;
 }
 
@@ -328,12 +370,18 @@ std::function<int()> addRenderCommand(CLI::App& app) {
 
 std::function<int()> addFigure3Command(CLI::App& app) {
     auto a = std::make_shared<FigureArgs>();
-    CLI::App* cmd = app.add_subcommand("figure3", "the paper's figure 3: a fresh and a dried cell (X/X0 ~ 0.3), same scale");
+    CLI::App* cmd = app.add_subcommand(
+        "figure3", "the paper's figure 3: a fresh and a dried cell or tissue, same scale (one --scene, or --fresh and --dried)");
     cmd->add_option("--out", a->out, "output directory (fresh.png, dried.png, figure3.png)")->required();
     cmd->add_option("--size", a->size, "panel size WIDTHxHEIGHT [px]")->capture_default_str();
     cmd->add_option("--field", a->field, "particle colour: pressure, density, speed, mass")->capture_default_str();
-    cmd->add_option("--fresh", a->fresh, "scene of the fresh cell")->capture_default_str();
-    cmd->add_option("--dried", a->dried, "scene whose final state is the dried cell")->capture_default_str();
+    auto* scene = cmd->add_option("--scene", a->scene,
+                                  "one run of this scene: its fresh reference state beside its end state (e.g. tissue_dried)");
+    auto* fresh = cmd->add_option("--fresh", a->fresh, "scene of the fresh cell")->capture_default_str();
+    auto* dried = cmd->add_option("--dried", a->dried, "scene whose final state is the dried cell")->capture_default_str();
+    scene->excludes(fresh);
+    scene->excludes(dried);
+    cmd->add_option("--param", a->params, "override a parameter of --scene: table.key=value (repeatable)");
     return [a]() -> int { return runCommand("figure3", [&] { return figure3(*a); }); };
 }
 

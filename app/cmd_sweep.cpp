@@ -5,7 +5,8 @@
 // branches off the drying path, on --jobs threads. The runs are engine/study/sweep_runner.hpp's: every state's
 // run writes DIR/states/NN/stages.csv and a state file per stage end, and the figures are made from those
 // files, so `--emit-jobs` (one `cellsim run` line per state, for GNU parallel or a Slurm array) and `--merge`
-// give the same outputs as a local sweep.
+// give the same outputs as a local sweep. A tissue scene adds the per-cell study: each cell at each state against
+// its own fresh state, means with SD bars over the cells (engine/study/tissue_sweep.hpp).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,8 @@
 #include "engine/core/state_archive.hpp"
 #include "engine/study/sweep.hpp"
 #include "engine/study/sweep_runner.hpp"
+#include "engine/study/tissue_sweep.hpp"
+#include "engine/core/cell_view.hpp"
 #ifdef CELLSIM_HAVE_RENDER
 #include "render/headless_renderer.hpp"
 #include "render/image_compose.hpp"
@@ -109,6 +112,84 @@ std::string gnuplotScript(const std::vector<ReferenceSet>& refs) {
     return g.str();
 }
 
+// The tissue's figure 4: per-cell means with SD bars (x and y) against X/X0, and the reference sets.
+std::string tissueGnuplotScript(const std::vector<ReferenceSet>& refs) {
+    std::ostringstream g;
+    g << "# Figure 4 for a tissue from figure4_cells.csv: per-cell means, bars one SD over the cells; restyle freely.\n"
+         "set terminal pngcairo size 1800,600 font 'DejaVu Sans,16' linewidth 2\n"
+         "set output 'figure4_cells.png'\n"
+         "set datafile separator ','\n"
+         "set termoption noenhanced\nset key bottom right font ',12' spacing 1.1\nset grid\nset xrange [0:1.05]\nset yrange [0:1.15]\n"
+         "set xlabel 'X/X0 (moisture content, mean over the cells)'\n"
+         "set multiplot layout 1,3\n";
+    const char* panels[3][3] = {{"A_over_A0", "(a) cell area A/A0, per cell", "A/A0"},
+                                {"Dferet_over_D0", "(b) Feret diameter D_F/D_F0, per cell", "D/D0"},
+                                {"P_over_P0", "(c) cell perimeter P/P0, per cell", "P/P0"}};
+    for (int i = 0; i < 3; ++i) {
+        const std::string col = panels[i][0];
+        g << "set title '" << panels[i][1] << "'\nset ylabel '" << panels[i][2] << "'\n";
+        g << "plot 'figure4_cells.csv' using 'X_over_X0_mean':'" << col << "_mean':'X_over_X0_sd':'" << col
+          << "_sd' with xyerrorbars pt 7 ps 1.6 lc rgb '#1f4e9c' title 'tissue: mean +- SD over the cells'";
+        for (const auto& r : refs) {
+            const int cy = r.table.column(col), cx = r.table.column("X_over_X0");
+            if (cy < 0) continue;
+            g << ", \\\n     '" << r.name << ".csv' using 'X_over_X0':'" << col
+              << "' with points pt 9 ps 2.2 lc rgb '#c0392b' title '" << r.name << "'";
+            for (const auto& row : r.table.rows)
+                if (cx >= 0 && !std::isfinite(row[static_cast<std::size_t>(cx)]) && std::isfinite(row[static_cast<std::size_t>(cy)]))
+                    g << ", \\\n     " << row[static_cast<std::size_t>(cy)] << " with lines dt 2 lc rgb '#c0392b' title '"
+                      << r.name.substr(0, 24) << ": end of drying, X not stated'";
+        }
+        g << "\n";
+    }
+    g << "unset multiplot\n";
+    return g.str();
+}
+
+// For a tissue scene: each cell measured at every state (from the states' saved stage ends), normalised by
+// its own fresh state; figure4_cells.csv, .gp, .png and a summary on stdout. Nothing for a single cell.
+void tissueCellStudy(const std::vector<Scene>& scenes, const fs::path& out, const std::vector<ReferenceSet>& refs) {
+    std::vector<Measurements> fresh;
+    std::vector<std::vector<Measurements>> states;
+    std::vector<std::string> labels;
+    for (std::size_t j = 0; j < scenes.size(); ++j) {
+        const CsvTable t = readCsv(sweepStateDir(out, j) + "/stages.csv");
+        const int cs = t.column("sweep_state"), cf = t.column("fresh_reference"), cl = t.column("label");
+        for (std::size_t r = 0; r < t.rows.size(); ++r) {
+            const bool is_state = cs >= 0 && t.rows[r][static_cast<std::size_t>(cs)] == 1;
+            const bool is_fresh = cf >= 0 && t.rows[r][static_cast<std::size_t>(cf)] == 1;
+            if (!is_state && !is_fresh) continue;
+            char name[48];
+            std::snprintf(name, sizeof name, "/stage_%02zu.state", (r + 1) % 100000);
+            Runner runner{Scene(scenes[j])};
+            runner.load(sweepStateDir(out, j) + name);
+            const World& world = runner.sim().world();
+            if (!isTissue(world)) return;
+            std::vector<Measurements> cells = measureCells(world);
+            if (is_fresh && fresh.empty()) fresh = cells;
+            if (is_state) {
+                states.push_back(std::move(cells));
+                labels.push_back(cl >= 0 ? t.text[r][static_cast<std::size_t>(cl)] : "");
+            }
+        }
+    }
+    if (fresh.empty() || states.empty()) return;
+    const std::vector<TissueSweepRow> rows = tissueSweepRows(fresh, states, labels);
+    writeFileAtomic((out / "figure4_cells.csv").string(), tissueFigure4Csv(rows));
+    writeFileAtomic((out / "figure4_cells.gp").string(), tissueGnuplotScript(refs));
+    std::printf("wrote %s\nwrote %s\n", (out / "figure4_cells.csv").c_str(), (out / "figure4_cells.gp").c_str());
+    plotWithGnuplot("sweep", out, "figure4_cells.gp", "figure4_cells.png");
+    std::printf("\nper cell (%zu cells), mean +- SD over the cells:\n%-34s %13s %13s %13s %13s %13s %13s\n",
+                fresh.size(), "state", "X/X0", "A/A0", "Fer/D0", "P/P0", "round/fresh", "elong/fresh");
+    for (const auto& r : rows) {
+        std::printf("%-34.34s", r.label.c_str());
+        for (const char* q : {"X_over_X0", "A_over_A0", "Dferet_over_D0", "P_over_P0", "roundness_over_fresh",
+                              "elongation_over_fresh"})
+            std::printf("  %5.3f+-%5.3f", r.get(q).mean, r.get(q).sd);
+        std::printf("\n");
+    }
+}
+
 #ifdef CELLSIM_HAVE_RENDER
 // The cell at each state, same scale, four panels a row.
 void statesPicture(const std::vector<Scene>& scenes, const fs::path& out, const std::vector<SweepRow>& rows) {
@@ -174,6 +255,7 @@ int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::pa
     std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "figure4.csv").c_str(), (out / "fits.csv").c_str(),
                 (out / "figure4.gp").c_str());
     plotWithGnuplot("sweep", out, "figure4.gp", "figure4.png");
+    if (scene) tissueCellStudy(sweepStateScenes(*scene), out, refs);
 #ifdef CELLSIM_HAVE_RENDER
     if (scene) statesPicture(sweepStateScenes(*scene), out, rows);
 #else
@@ -277,7 +359,8 @@ int sweep(const SweepArgs& a) {
             std::fprintf(stderr, "sweep %s: starting over in %s (%s)\n", scene.name.c_str(), a.out.c_str(),
                          resumable ? "no state run of the interrupted sweep had finished"
                                    : "the earlier sweep there finished, or was of another scene file");
-        folder.clear({"states", "figure4.csv", "fits.csv", "figure4.gp", "figure4.png", "states.png", "gnuplot.log"});
+        folder.clear({"states", "figure4.csv", "fits.csv", "figure4.gp", "figure4.png", "states.png", "gnuplot.log",
+                      "figure4_cells.csv", "figure4_cells.gp", "figure4_cells.png"});
     }
     writeFileAtomic((out / kSweepInputName).string(), fingerprint);
     const auto t0 = std::chrono::steady_clock::now();
@@ -296,8 +379,8 @@ int sweep(const SweepArgs& a) {
 std::function<int()> addSweepCommand(CLI::App& app) {
     auto a = std::make_shared<SweepArgs>();
     CLI::App* cmd = app.add_subcommand("sweep", "every drying state of a scene to steady state; figure 4 (A, D, P vs X)");
-    cmd->add_option("--scene", a->scene, "a drying scene (water_potential_drying, contraction_drying, seed_states)");
-    cmd->add_option("--out", a->out, "output directory: figure4.csv, fits.csv, figure4.png, states.png")->required();
+    cmd->add_option("--scene", a->scene, "a drying scene (water_potential_drying, contraction_drying, seed_states, tissue_dried)");
+    cmd->add_option("--out", a->out, "output directory: figure4.csv, fits.csv, figure4.png, states.png (a tissue also figure4_cells.*)")->required();
     cmd->add_option("--jobs", a->jobs, "threads for the states (per-case scenes) or the branched holds (continuous scenes)")->capture_default_str()->check(CLI::Range(1, 64));
     cmd->add_option("--reference", a->references, "a CSV of your own measurements (columns as assets/reference)");
     cmd->add_option("--emit-jobs", a->emit_jobs, "write one `cellsim sweep-state` line per state here, run nothing");

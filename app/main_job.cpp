@@ -12,6 +12,7 @@
 #include "app/command_status.hpp"
 #include "app/commands.hpp"
 #include "app/frame_export.hpp"
+#include "app/fresh_end_figure.hpp"
 #include "app/frame_manifest.hpp"
 #include "app/output_folder.hpp"
 #include "app/progress.hpp"
@@ -20,9 +21,6 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/output/run_outputs.hpp"
 #include "engine/run/runner.hpp"
-#include "render/headless_renderer.hpp"
-#include "render/png_writer.hpp"
-#include "render/side_by_side.hpp"
 
 namespace cellsim::app {
 
@@ -45,8 +43,7 @@ int runMainJob(const std::string& scene_name, const std::string& out_dir) {
         const double every_s = 20e-6, row_s = sim.scene().table("output").real("timeseries_interval_s");
         double next_frame = 0, next_row = 0;
         int frame = 0;
-        Snapshot fresh;
-        bool have_fresh = false;
+        FreshCapture fresh;
         Progress progress("cellsim " + sim.scene().name);
         while (true) {
             const Measurements& m = runner.last();
@@ -61,10 +58,7 @@ int runMainJob(const std::string& scene_name, const std::string& out_dir) {
                 frames.enqueue(s, out / name, [&manifest, line = FrameManifest::line(name, s)] { manifest.add(line); });
                 next_frame += every_s;
             }
-            if (!have_fresh && runner.protocol().fresh().valid) {
-                fresh = runner.snapshot();
-                have_fresh = true;
-            }
+            fresh.observe(runner);
             const std::size_t n = sim.scene().stages.size();
             std::ostringstream d;
             d.precision(3);
@@ -84,13 +78,8 @@ int runMainJob(const std::string& scene_name, const std::string& out_dir) {
         writeFileAtomic((out / "stages.csv").string(), stagesCsv(runner.protocol().records(), sim.world().height_m));
         writeFileAtomic((out / "summary.json").string(),
                         summaryJson(sim, runner.protocol(), runner.last(), runner.health(), info));
-        if (have_fresh && runner.healthy()) {
-            render::HeadlessRenderer renderer;
-            render::RenderOptions fig;
-            const render::RgbaImage both =
-                render::renderSideBySide(renderer, fresh, runner.snapshot(), fig, "(a) fresh", "(b) dried");
-            render::writePngAtomic(out / "figure3.png", both.width_px, both.height_px, both.rgba);
-        }
+        if (fresh.have && runner.healthy())
+            writeFreshEndFigure(out, fresh.snapshot, runner.snapshot(), render::RenderOptions{}, false);
         folder.complete();
         std::printf("wrote %d frames %s/frame_*.png and %s/manifest.csv\n", frame, out_dir.c_str(), out_dir.c_str());
         for (const char* f : {"timeseries.csv", "stages.csv", "summary.json", "figure3.png"})

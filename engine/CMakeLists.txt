@@ -11,7 +11,7 @@ target_include_directories(cellsim_snapshot INTERFACE ${PROJECT_SOURCE_DIR})
 # the CSV reader.
 add_library(cellsim_core STATIC
   core/atomic_file.cpp core/cell_view.cpp core/csv_table.cpp core/diagnostics.cpp core/geometry.cpp core/kernel.cpp
-  core/param.cpp core/rim_pressure.cpp core/shape_metrics.cpp core/text_format.cpp core/turgor.cpp core/water_potential.cpp
+  core/param.cpp core/rim_pressure.cpp core/ring_crossing.cpp core/shape_metrics.cpp core/text_format.cpp core/turgor.cpp core/water_potential.cpp
   core/worker_pool.cpp core/world.cpp
   core/world_state.cpp)
 target_include_directories(cellsim_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -53,7 +53,7 @@ target_link_libraries(cellsim_output PUBLIC cellsim_run)
 # figure-4 tables and fits; the accuracy-versus-cost study and its chart; the validation page; the
 # compression study and its membrane model.
 add_library(cellsim_study STATIC study/accuracy_study.cpp study/compression_reference.cpp study/compression_study.cpp
-  study/pareto_chart.cpp study/sweep.cpp study/sweep_runner.cpp study/validation_page.cpp)
+  study/pareto_chart.cpp study/sweep.cpp study/sweep_runner.cpp study/tissue_sweep.cpp study/validation_page.cpp)
 target_link_libraries(cellsim_study PUBLIC cellsim_output)
 
 # Everything, for the app and the tests.

@@ -6,7 +6,7 @@ add_executable(engine_tests
   test_main.cpp test_kernels.cpp test_geometry.cpp test_effects.cpp test_effect_selection.cpp
   test_scene_input.cpp test_physics.cpp test_state.cpp test_drying.cpp test_drying_mechanisms.cpp
   test_worker_pool.cpp test_fluid_pair_pass.cpp test_water_potential.cpp test_effect_physics.cpp test_compression.cpp
-  test_csv_table.cpp test_text_format.cpp test_tissue.cpp test_tissue_water.cpp)
+  test_csv_table.cpp test_text_format.cpp test_tissue.cpp test_tissue_dried.cpp test_tissue_water.cpp)
 target_link_libraries(engine_tests PRIVATE cellsim_engine doctest::doctest)
 target_compile_definitions(engine_tests PRIVATE
   CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
@@ -37,7 +37,7 @@ add_test(NAME validation_page
           --check ${PROJECT_SOURCE_DIR}/docs/validation.md)
 
 # Long physics checks (ctest -L long): the compression curves that take seconds each.
-add_executable(long_tests test_main.cpp test_compression_long.cpp)
+add_executable(long_tests test_main.cpp test_compression_long.cpp test_tissue_dried_long.cpp)
 target_link_libraries(long_tests PRIVATE cellsim_engine doctest::doctest)
 target_compile_definitions(long_tests PRIVATE CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 doctest_discover_tests(long_tests PROPERTIES LABELS long)
@@ -51,7 +51,8 @@ if(CELLSIM_WITH_GL)
   # The picture commands end to end (needs the renderer in the binary).
   add_executable(cli_render_tests test_main.cpp test_cli_render.cpp)
   target_link_libraries(cli_render_tests PRIVATE cellsim_render doctest::doctest)
-  target_compile_definitions(cli_render_tests PRIVATE CELLSIM_BINARY="$<TARGET_FILE:cellsim>")
+  target_compile_definitions(cli_render_tests PRIVATE CELLSIM_BINARY="$<TARGET_FILE:cellsim>"
+    CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
   add_dependencies(cli_render_tests cellsim)
   doctest_discover_tests(cli_render_tests)
 endif()

@@ -128,6 +128,45 @@ TEST_CASE("cellsim figure3: fresh, dried and side-by-side PNGs of the stated siz
     fs::remove_all(dir);
 }
 
+TEST_CASE("cellsim figure3 --scene: one run, its fresh reference beside its end state; a scene without one refused") {
+    const fs::path dir = fs::temp_directory_path() / ("cellsim_figure3_scene_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    // drying_cell cut after its first drying stage (Psi_e = -0.15 MPa, turgor 150 kPa, X/X0 ~ 0.975): a short run
+    // whose end differs from its fresh state.
+    std::ifstream in(std::string(CELLSIM_SCENE_DIR) + "/drying_cell.toml");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t cut = text.find("[[stage]]");
+    for (int i = 0; i < 2 && cut != std::string::npos; ++i) cut = text.find("[[stage]]", cut + 1);
+    REQUIRE(cut != std::string::npos);
+    std::ofstream(dir / "short.toml") << text.substr(0, cut);
+    REQUIRE(runCli("figure3 --size 200x200 --scene " + (dir / "short.toml").string() + " --out " + (dir / "fig").string(),
+                   dir / "log.txt") == 0);
+    double fresh_x = 0, dried_x = 0, dried_a = 0;
+    bool summary = false;
+    for (const std::string& l : lines(dir / "log.txt"))
+        summary = summary || std::sscanf(l.c_str(), "figure3: fresh X/X0 %lf, dried X/X0 %lf, A/A0 %lf", &fresh_x,
+                                         &dried_x, &dried_a) == 3;
+    REQUIRE(summary);
+    CHECK(fresh_x == 1.0);  // the left panel is the run's own fresh reference
+    // The right panel is the end of the same run: X/X0 = Pi_ref / (Psi_e - P) = -300 / (-150 - 158) kPa ~ 0.975
+    // (docs/drying.md: 0.977 at -0.15 MPa), neither the fresh state nor a flaccid one.
+    CHECK(dried_x < 0.99);
+    CHECK(dried_x > 0.95);
+    CHECK(dried_a < 1.0);
+    for (const char* f : {"fresh.png", "dried.png"}) {
+        const Png p = decode(dir / "fig" / f);
+        CHECK(p.w == 200);
+        CHECK(p.h == 200);
+        CHECK_FALSE(p.uniform);
+    }
+    CHECK(decode(dir / "fig" / "figure3.png").w > 400);
+    // wall_only sets no fresh reference: refused before any run (exit 2), nothing written.
+    CHECK(runCli("figure3 --scene wall_only --out " + (dir / "none").string(), dir / "log2.txt") == 2);
+    CHECK_FALSE(fs::exists(dir / "none" / "figure3.png"));
+    fs::remove_all(dir);
+}
+
 TEST_CASE("cellsim render: --every shorter than the time step is refused, nothing written") {
     const fs::path dir = fs::temp_directory_path() / ("cellsim_render_every_" + std::to_string(::getpid()));
     fs::remove_all(dir);
