@@ -148,12 +148,15 @@ std::string tissueGnuplotScript(const std::vector<ReferenceSet>& refs) {
 
 // For a tissue scene: each cell measured at every state (from the states' saved stage ends), normalised by
 // its own fresh state; figure4_cells.csv, .gp, .png and a summary on stdout. Nothing for a single cell.
-void tissueCellStudy(const std::vector<Scene>& scenes, const fs::path& out, const std::vector<ReferenceSet>& refs) {
+void tissueCellStudy(const std::vector<Scene>& scenes, const std::vector<std::string>& dirs, const fs::path& out,
+                     const std::vector<ReferenceSet>& refs) {
+    if (dirs.size() != scenes.size()) return;
     std::vector<Measurements> fresh;
     std::vector<std::vector<Measurements>> states;
+    std::vector<std::vector<ShapeMetrics>> shapes;
     std::vector<std::string> labels;
     for (std::size_t j = 0; j < scenes.size(); ++j) {
-        const CsvTable t = readCsv(sweepStateDir(out, j) + "/stages.csv");
+        const CsvTable t = readCsv(dirs[j] + "/stages.csv");
         const int cs = t.column("sweep_state"), cf = t.column("fresh_reference"), cl = t.column("label");
         for (std::size_t r = 0; r < t.rows.size(); ++r) {
             const bool is_state = cs >= 0 && t.rows[r][static_cast<std::size_t>(cs)] == 1;
@@ -162,47 +165,58 @@ void tissueCellStudy(const std::vector<Scene>& scenes, const fs::path& out, cons
             char name[48];
             std::snprintf(name, sizeof name, "/stage_%02zu.state", (r + 1) % 100000);
             Runner runner{Scene(scenes[j])};
-            runner.load(sweepStateDir(out, j) + name);
+            runner.load(dirs[j] + name);
             const World& world = runner.sim().world();
             if (!isTissue(world)) return;
             std::vector<Measurements> cells = measureCells(world);
             if (is_fresh && fresh.empty()) fresh = cells;
             if (is_state) {
+                std::vector<ShapeMetrics> cell_shapes;
+                for (std::size_t c = 0; c < cells.size(); ++c)
+                    cell_shapes.push_back(measureShape(cellWorld(world, c), world.contact_r0_m));
+                shapes.push_back(std::move(cell_shapes));
                 states.push_back(std::move(cells));
                 labels.push_back(cl >= 0 ? t.text[r][static_cast<std::size_t>(cl)] : "");
             }
         }
     }
     if (fresh.empty() || states.empty()) return;
-    const std::vector<TissueSweepRow> rows = tissueSweepRows(fresh, states, labels);
+    const std::vector<TissueSweepRow> rows = tissueSweepRows(fresh, states, shapes, labels);
     writeFileAtomic((out / "figure4_cells.csv").string(), tissueFigure4Csv(rows));
     writeFileAtomic((out / "figure4_cells.gp").string(), tissueGnuplotScript(refs));
     std::printf("wrote %s\nwrote %s\n", (out / "figure4_cells.csv").c_str(), (out / "figure4_cells.gp").c_str());
     plotWithGnuplot("sweep", out, "figure4_cells.gp", "figure4_cells.png");
-    std::printf("\nper cell (%zu cells), mean +- SD over the cells:\n%-34s %13s %13s %13s %13s %13s %13s\n",
-                fresh.size(), "state", "X/X0", "A/A0", "Fer/D0", "P/P0", "round/fresh", "elong/fresh");
+    std::printf("\nper cell (%zu cells), mean +- SD over the cells; soundness of the worst cell (MODEL §4.4):\n"
+                "%-34s %13s %13s %13s %13s %13s %13s %6s %5s %6s %7s\n",
+                fresh.size(), "state", "X/X0", "A/A0", "Fer/D0", "P/P0", "round/fresh", "elong/fresh", "void", "lobe",
+                "pieces", "balance");
     for (const auto& r : rows) {
         std::printf("%-34.34s", r.label.c_str());
         for (const char* q : {"X_over_X0", "A_over_A0", "Dferet_over_D0", "P_over_P0", "roundness_over_fresh",
                               "elongation_over_fresh"})
             std::printf("  %5.3f+-%5.3f", r.get(q).mean, r.get(q).sd);
-        std::printf("\n");
+        const CellSpread& balance = r.get("area_balance");
+        std::printf(" %6.3f %5.0f %6.0f %7.3f\n", r.get("void_fraction").max, r.get("min_lobe_particles").min,
+                    r.get("fluid_pieces").max,
+                    std::abs(balance.min - 1) > std::abs(balance.max - 1) ? balance.min : balance.max);
     }
 }
 
 #ifdef CELLSIM_HAVE_RENDER
 // The cell at each state, same scale, four panels a row.
-void statesPicture(const std::vector<Scene>& scenes, const fs::path& out, const std::vector<SweepRow>& rows) {
+void statesPicture(const std::vector<Scene>& scenes, const std::vector<std::string>& dirs, const fs::path& out,
+                   const std::vector<SweepRow>& rows) {
+    if (dirs.size() != scenes.size()) return;
     std::vector<Snapshot> shots;
     for (std::size_t j = 0; j < scenes.size(); ++j) {
-        const CsvTable t = readCsv(sweepStateDir(out, j) + "/stages.csv");
+        const CsvTable t = readCsv(dirs[j] + "/stages.csv");
         const int cs = t.column("sweep_state");
         for (std::size_t r = 0; r < t.rows.size(); ++r) {
             if (t.rows[r][static_cast<std::size_t>(cs)] != 1) continue;
             char name[48];
             std::snprintf(name, sizeof name, "/stage_%02zu.state", (r + 1) % 100000);
             Runner runner{Scene(scenes[j])};
-            runner.load(sweepStateDir(out, j) + name);
+            runner.load(dirs[j] + name);
             Snapshot s = runner.snapshot();
             s.scene_name = rows.size() > shots.size() ? rows[shots.size()].label : s.scene_name;
             shots.push_back(std::move(s));
@@ -255,9 +269,9 @@ int merge(const Scene* scene, const std::vector<std::string>& dirs, const fs::pa
     std::printf("wrote %s\nwrote %s\nwrote %s\n", (out / "figure4.csv").c_str(), (out / "fits.csv").c_str(),
                 (out / "figure4.gp").c_str());
     plotWithGnuplot("sweep", out, "figure4.gp", "figure4.png");
-    if (scene) tissueCellStudy(sweepStateScenes(*scene), out, refs);
+    if (scene) tissueCellStudy(sweepStateScenes(*scene), dirs, out, refs);
 #ifdef CELLSIM_HAVE_RENDER
-    if (scene) statesPicture(sweepStateScenes(*scene), out, rows);
+    if (scene) statesPicture(sweepStateScenes(*scene), dirs, out, rows);
 #else
     (void)scene;
 #endif

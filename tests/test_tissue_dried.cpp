@@ -83,7 +83,11 @@ TEST_CASE("tissueSweepRows: each cell against its own fresh state; mean and samp
     state[0].mass_kg = 0.5, state[1].mass_kg = 1.2;
     state[0].area_m2 = 2, state[1].area_m2 = 4;
     state[0].perimeter_m = 8, state[1].perimeter_m = 14;
-    const auto rows = tissueSweepRows(fresh, {fresh, state}, {"fresh", "dried"});
+    // Soundness metrics as they are: void fractions 0 and 0.02, lobes 500 and 12.
+    std::vector<ShapeMetrics> sound(2), dried(2);
+    dried[1].void_fraction = 0.02;
+    dried[0].min_lobe_particles = 500, dried[1].min_lobe_particles = 12;
+    const auto rows = tissueSweepRows(fresh, {fresh, state}, {sound, dried}, {"fresh", "dried"});
     REQUIRE(rows.size() == 2);
     CHECK(rows[0].get("X_over_X0").mean == rel(1.0));
     CHECK(rows[0].get("X_over_X0").sd == 0.0);
@@ -96,10 +100,12 @@ TEST_CASE("tissueSweepRows: each cell against its own fresh state; mean and samp
     CHECK(rows[1].get("A_over_A0").sd == 0.0);
     CHECK(rows[1].get("P_over_P0").mean == rel(0.75));
     CHECK(rows[1].get("P_over_P0").sd == rel(std::sqrt(0.005)));
+    CHECK(rows[1].get("void_fraction").max == rel(0.02));
+    CHECK(rows[1].get("min_lobe_particles").min == 12);
     // The CSV: a header with the four columns of each quantity, one line per state.
     const std::string csv = tissueFigure4Csv(rows);
     CHECK(csv.find("label,cells,X_over_X0_mean,X_over_X0_sd,X_over_X0_min,X_over_X0_max,A_over_A0_mean") == 0);
     CHECK(csv.find("\ndried,2,0.55,") != std::string::npos);
     // A state with another cell count is refused.
-    CHECK_THROWS(tissueSweepRows(fresh, {std::vector<Measurements>(3, fresh[0])}, {"x"}));
+    CHECK_THROWS(tissueSweepRows(fresh, {std::vector<Measurements>(3, fresh[0])}, {std::vector<ShapeMetrics>(3)}, {"x"}));
 }

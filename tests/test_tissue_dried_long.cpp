@@ -71,10 +71,10 @@ struct StageCheck {
             sum_x += x;
             if (rec.index >= 2) {
                 // Flaccid, fixed solute (van 't Hoff from the fresh state, Pi_ref = -300 kPa): X/X0 =
-                // Pi_ref / (Psi_e - P_i) within 1 % (the steady criterion |Psi_c - Psi_e| < 1 kPa is 0.1-0.3 %
-                // of these Psi_e; the stages end at their time limit, 200 us after the ramp, where the water has
-                // settled in ~15 us: MODEL §3.2 with the osmotic stiffness |Pi|).
-                CHECK(x == rel(-300e3 / (m.external_Pa - m.turgor_Pa), 0.01));
+                // Pi_ref / (Psi_e - P_i) within 0.3 %, |Psi_c - Psi_e| < 1 kPa of the steady criterion at the
+                // smallest Psi_e (0.5 MPa: 0.2 %) plus margin. The stages end at their time limit, 200 us after
+                // the ramp; the water settles in ~15 us (MODEL §3.2 with the osmotic stiffness |Pi|).
+                CHECK(x == rel(-300e3 / (m.external_Pa - m.turgor_Pa), 0.003));
             }
         }
         mean_x = sum_x / static_cast<double>(cells.size());

@@ -10,7 +10,8 @@ namespace cellsim {
 const std::vector<std::string>& tissueSweepQuantities() {
     static const std::vector<std::string> q = {"X_over_X0",     "A_over_A0",       "Deq_over_D0",
                                                "Dferet_over_D0", "P_over_P0",       "roundness_over_fresh",
-                                               "elongation_over_fresh"};
+                                               "elongation_over_fresh", "void_fraction",  "min_lobe_particles",
+                                               "fluid_pieces",  "area_balance"};
     return q;
 }
 
@@ -23,8 +24,8 @@ const CellSpread& TissueSweepRow::get(const std::string& quantity) const {
 
 namespace {
 
-// One cell's value of quantity i, normalised by its fresh value.
-double ratio(std::size_t i, const Measurements& m, const Measurements& f) {
+// One cell's value of quantity i: a ratio to its fresh value, or a soundness metric as it is.
+double value(std::size_t i, const Measurements& m, const Measurements& f, const ShapeMetrics& s) {
     switch (i) {
     case 0: return m.mass_kg / f.mass_kg;
     case 1: return m.area_m2 / f.area_m2;
@@ -32,7 +33,11 @@ double ratio(std::size_t i, const Measurements& m, const Measurements& f) {
     case 3: return m.d_feret_m / f.d_feret_m;
     case 4: return m.perimeter_m / f.perimeter_m;
     case 5: return m.roundness / f.roundness;
-    default: return m.elongation / f.elongation;
+    case 6: return m.elongation / f.elongation;
+    case 7: return s.void_fraction;
+    case 8: return s.min_lobe_particles;
+    case 9: return s.fluid_pieces;
+    default: return s.area_balance;
     }
 }
 
@@ -59,20 +64,22 @@ CellSpread spreadOf(const std::vector<double>& v) {
 
 std::vector<TissueSweepRow> tissueSweepRows(const std::vector<Measurements>& fresh,
                                             const std::vector<std::vector<Measurements>>& states,
+                                            const std::vector<std::vector<ShapeMetrics>>& shapes,
                                             const std::vector<std::string>& labels) {
     std::vector<TissueSweepRow> rows;
     const std::size_t nq = tissueSweepQuantities().size();
     for (std::size_t s = 0; s < states.size(); ++s) {
-        if (states[s].size() != fresh.size())
+        if (states[s].size() != fresh.size() || s >= shapes.size() || shapes[s].size() != fresh.size())
             throw std::invalid_argument("tissue sweep: state " + std::to_string(s) + " has " +
-                                        std::to_string(states[s].size()) + " cells, the fresh state " +
+                                        std::to_string(states[s].size()) + " cells (shape metrics of " +
+                                        std::to_string(s < shapes.size() ? shapes[s].size() : 0) + "), the fresh state " +
                                         std::to_string(fresh.size()));
         TissueSweepRow row;
         row.label = s < labels.size() ? labels[s] : "";
         row.cells = fresh.size();
         for (std::size_t i = 0; i < nq; ++i) {
             std::vector<double> v;
-            for (std::size_t c = 0; c < fresh.size(); ++c) v.push_back(ratio(i, states[s][c], fresh[c]));
+            for (std::size_t c = 0; c < fresh.size(); ++c) v.push_back(value(i, states[s][c], fresh[c], shapes[s][c]));
             row.spread.push_back(spreadOf(v));
         }
         rows.push_back(std::move(row));
