@@ -128,7 +128,7 @@ TEST_CASE("cellsim figure3: fresh, dried and side-by-side PNGs of the stated siz
     fs::remove_all(dir);
 }
 
-TEST_CASE("cellsim figure3 --scene: one run, its fresh reference beside its end state; a scene without one refused") {
+TEST_CASE("cellsim figure3 --scene: one run, its fresh reference beside its end state, a scene without one refused") {
     const fs::path dir = fs::temp_directory_path() / ("cellsim_figure3_scene_test_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);

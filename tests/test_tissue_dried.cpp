@@ -46,7 +46,7 @@ void moveRing(WallState& w, std::size_t r, double dx, double dy, double s = 1) {
 
 }  // namespace
 
-TEST_CASE("crossingRings: none in a fresh tissue; a ring pushed into its neighbour, or lying inside it, is found") {
+TEST_CASE("crossingRings: none in a fresh tissue, a ring pushed into its neighbour, or lying inside it, is found") {
     World w = sevenCells();
     REQUIRE(w.wall.rings() == 7);
     CHECK(crossingRings(w).empty());
@@ -71,7 +71,7 @@ TEST_CASE("crossingRings: none in a fresh tissue; a ring pushed into its neighbo
     CHECK(in_pairs[0] == std::pair<std::size_t, std::size_t>{0, 1});
 }
 
-TEST_CASE("tissueSweepRows: each cell against its own fresh state; mean and sample SD over the cells") {
+TEST_CASE("tissueSweepRows: each cell against its own fresh state, mean and sample SD over the cells") {
     // Two cells, fresh water 1 and 2 (kg, any unit cancels), areas 4 and 8; at the state 0.5 and 0.6 of their
     // water, areas 2 and 4 (A/A0 0.5 both); perimeters 10 -> 8 and 20 -> 14 (0.8, 0.7).
     std::vector<Measurements> fresh(2), state(2);
