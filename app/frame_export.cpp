@@ -147,7 +147,9 @@ render::Field fieldFromName(const std::string& name) {
     if (name == "density") return render::Field::Density;
     if (name == "speed") return render::Field::Speed;
     if (name == "mass") return render::Field::Mass;
-    throw InputError("--field " + name + ": expected one of pressure, density, speed, mass");
+    if (name == "cell_water") return render::Field::CellWater;
+    if (name == "cell_turgor") return render::Field::CellTurgor;
+    throw InputError("--field " + name + ": expected one of pressure, density, speed, mass, cell_water, cell_turgor");
 }
 
 void parseSize(const std::string& text, int& w, int& h) {

@@ -12,6 +12,7 @@ find_package(Threads REQUIRED)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedResources.cmake)
 
 add_library(cellsim_render STATIC
+  cell_pick.cpp
   colour_bar.cpp
   colour_map.cpp
   colour_scale.cpp

@@ -49,7 +49,12 @@ void appendHeaderText(const Snapshot& s, const RenderOptions& options, const Fra
         char turgor[64], moisture[64];
         std::snprintf(turgor, sizeof turgor, "turgor = %.1f kPa", s.turgor_Pa / 1e3);
         std::snprintf(moisture, sizeof moisture, "X/X₀ = %.3f", s.moisture_ratio);
-        const std::string readout = formatTime(s.time_s) + "     " + turgor + "     " + moisture;
+        std::string readout = formatTime(s.time_s) + "     " + turgor + "     " + moisture;
+        if (!s.bond_broken.empty()) {  // a tissue with lamella bonds: how many have torn
+            std::size_t broken = 0;
+            for (std::uint8_t b : s.bond_broken) broken += b ? 1 : 0;
+            readout += "     bonds broken " + std::to_string(broken) + " of " + std::to_string(s.bond_broken.size());
+        }
         // Narrow frames: fall back to the smaller size rather than run off the edge.
         const FontAtlas* body = &fonts.get(FontFace::Regular, layout.font_px);
         if (body->measure_px(readout) > available) body = &fonts.get(FontFace::Regular, layout.small_font_px);

@@ -15,6 +15,8 @@ enum class Field {
     Density,   // Snapshot::fluid_density_kg_m3, shown in kg/m³
     Speed,     // |(vx, vy)| [m/s], shown with an SI prefix that fits the range (e.g. mm/s)
     Mass,      // Snapshot::fluid_mass_kg, shown with an SI prefix that fits the range (e.g. pg)
+    CellWater, // each particle takes its cell's X_i/X0_i (Snapshot::cells; the cell's X/X0 for a single cell)
+    CellTurgor,// each particle takes its cell's turgor P_i, shown in kPa (the cell's turgor for a single cell)
 };
 
 // Colour bar range in the field's SI unit (Pa, kg/m³, m/s, kg).

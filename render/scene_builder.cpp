@@ -1,6 +1,7 @@
 #include "render/scene_builder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "render/particle_spacing.hpp"
@@ -41,6 +42,23 @@ void appendScene(const Snapshot& s, const RenderOptions& options, const FrameLay
         appendWallBand(std::vector<PixelPoint>(b, e), band_px, withAlpha(options.style.wall), out.wall);
     }
     appendLoadingTools(s, view, out.wall);  // plates or probe pressing the cell, when a scene has them
+
+    // Broken lamella bonds: a warning-coloured bar from one bead to the other, across the torn gap. Intact bonds
+    // span the lamella, thinner than a pixel at classroom scales, and are left out.
+    const float bond_px = std::max(2.0f, 0.35f * band_px);
+    const Rgba torn = withAlpha(options.style.warning);
+    for (std::size_t q = 0; q < std::min({s.bond_bead_a.size(), s.bond_bead_b.size(), s.bond_broken.size()}); ++q) {
+        if (!s.bond_broken[q] || s.bond_bead_a[q] >= bead_count || s.bond_bead_b[q] >= bead_count) continue;
+        const PixelPoint a = beads_px[s.bond_bead_a[q]], b = beads_px[s.bond_bead_b[q]];
+        const double dx = b.x_px - a.x_px, dy = b.y_px - a.y_px, length = std::hypot(dx, dy);
+        const float nx = length > 0 ? static_cast<float>(-dy / length) * 0.5f * bond_px : 0.5f * bond_px;
+        const float ny = length > 0 ? static_cast<float>(dx / length) * 0.5f * bond_px : 0.0f;
+        const float ax = static_cast<float>(a.x_px), ay = static_cast<float>(a.y_px);
+        const float bx = static_cast<float>(b.x_px), by = static_cast<float>(b.y_px);
+        appendQuad(out.wall, ax + nx, ay + ny, bx + nx, by + ny, bx - nx, by - ny, ax - nx, ay - ny, torn);
+        out.wall.discs.push_back({ax, ay, 0.5f * bond_px + 1.0f, 0.0f, torn});  // the torn ends, seen even when
+        out.wall.discs.push_back({bx, by, 0.5f * bond_px + 1.0f, 0.0f, torn});  // the two beads still touch
+    }
 
     if (options.show_beads) {
         const float bead_radius_px = std::max(1.5f, 0.22f * band_px);

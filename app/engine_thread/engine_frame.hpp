@@ -24,6 +24,9 @@ struct LiveParameter {
 // Measurements of the run so far, for the plots; decimated (every other point dropped) when it grows long.
 struct RunHistory {
     std::vector<double> time_s, turgor_Pa, mass_kg, area_m2;
+    // A tissue's mean X_i/X0_i over its surface and over its inner cells (empty for a single cell; NaN where a
+    // group has no cell, as a one-ring tissue has no inner cell).
+    std::vector<double> surface_moisture, inner_moisture;
     std::size_t size() const { return time_s.size(); }
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <type_traits>
 
 #include "engine/scene/dried_recipe.hpp"
@@ -277,6 +278,18 @@ void EngineThread::recordHistory() {
     history_.turgor_Pa.push_back(m.turgor_Pa);
     history_.mass_kg.push_back(m.mass_kg);
     history_.area_m2.push_back(m.area_m2);
+    if (runner_->sim().world().cell_surface.size() > 1) {  // a tissue: surface and inner cells apart
+        const Snapshot s = runner_->snapshot();
+        double sum[2] = {0, 0};
+        int count[2] = {0, 0};
+        for (const Snapshot::CellReadout& c : s.cells) {
+            sum[c.surface ? 1 : 0] += c.moisture_ratio;
+            ++count[c.surface ? 1 : 0];
+        }
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        history_.inner_moisture.push_back(count[0] ? sum[0] / count[0] : nan);
+        history_.surface_moisture.push_back(count[1] ? sum[1] / count[1] : nan);
+    }
     if (history_.size() > kMaxHistory) {  // keep every other point and sample half as often from now on
         auto halve = [](std::vector<double>& v) {
             std::size_t j = 0;
@@ -287,6 +300,8 @@ void EngineThread::recordHistory() {
         halve(history_.turgor_Pa);
         halve(history_.mass_kg);
         halve(history_.area_m2);
+        halve(history_.surface_moisture);
+        halve(history_.inner_moisture);
         history_stride_ *= 2;
     }
 }
@@ -390,7 +405,7 @@ void EngineThread::publish() {
     f.stage_index = protocol.stageIndex();
     f.stage_label = f.stage_index < scene.stages.size() ? scene.stages[f.stage_index].label : "";
 
-    f.snapshot = sim.snapshot();
+    f.snapshot = runner_->snapshot();  // with each cell's own X_i/X0_i
     f.snapshot.moisture_ratio = f.fresh.valid ? f.moisture_ratio : 1.0;
     f.snapshot.area_ratio = f.fresh.valid ? f.area_ratio : 1.0;
     const HealthReport& failure = runner_->failure();

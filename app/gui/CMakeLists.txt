@@ -8,6 +8,7 @@ pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
 
 add_library(cellsim_gui STATIC
   accuracy_picker.cpp
+  cell_hover.cpp
   controls_panel.cpp
   gui_actions.cpp
   gui_app.cpp

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <string>
 
 #include "app/gui/accuracy_picker.hpp"
@@ -134,14 +135,17 @@ void speedControls(GuiActions& actions) {
 
 void fieldPicker(const EngineFrame& f, GuiActions& actions) {
     UiState& ui = actions.ui();
-    label("Colour by  1-4");
-    const char* fields[] = {"pressure (kPa)", "density (kg/m³)", "speed", "particle mass"};
+    label("Colour by  1-6");
+    const char* fields[] = {"pressure (kPa)", "density (kg/m³)", "speed", "particle mass", "cell water X/X0",
+                            "cell turgor (kPa)"};
     int field = static_cast<int>(ui.field);
     const float lock_w = ImGui::CalcTextSize("lock range").x + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemSpacing.x * 2;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - lock_w);
-    if (ImGui::Combo("##field", &field, fields, 4)) actions.setField(static_cast<render::Field>(field));
+    if (ImGui::Combo("##field", &field, fields, static_cast<int>(std::size(fields))))
+        actions.setField(static_cast<render::Field>(field));
     tooltip("The quantity the fluid particles are coloured by; the colour bar on the right of the cell gives "
-            "its scale. Keys 1-4 switch too.");
+            "its scale. Cell water and cell turgor paint each cell of a tissue in one colour: its X/X0 or its "
+            "turgor. Keys 1-6 switch too.");
     ImGui::SameLine();
     bool locked = ui.colour_locked && ui.locked_field == ui.field;
     if (ImGui::Checkbox("lock range", &locked)) actions.lockColourRange(f, locked);

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "app/engine_thread/engine_thread.hpp"
+#include "app/gui/cell_hover.hpp"
 #include "app/gui/controls_panel.hpp"
 #include "app/gui/gui_actions.hpp"
 #include "app/gui/gui_command.hpp"
@@ -307,11 +308,24 @@ void Session::drawOneCell(const EngineFrame& f, UiState& ui, const Rect& rect, d
     options.panel_label = label;
     // Large-font mode enlarges the picture's text (header, colour bar, scale bar) as much as the panels'.
     options.text_scale = fontPixels(ui.large_font) / fontPixels(false);
-    if (press) {  // the mouse probe presses where the pointer is, in the picture's own pixels
-        const float mx = (io.MousePos.x - rect.x) * sx, my = (io.MousePos.y - rect.y) * sy;
-        const bool inside = !io.WantCaptureMouse && mx >= 0 && my >= 0 && mx < w && my < h;
-        press_.handleMouse(f, actions_, render::computeViewTransform(f.snapshot, options), mx, my, inside,
-                           ImGui::IsMouseDown(ImGuiMouseButton_Left));
+    const float mx = (io.MousePos.x - rect.x) * sx, my = (io.MousePos.y - rect.y) * sy;
+    const bool inside = !io.WantCaptureMouse && mx >= 0 && my >= 0 && mx < w && my < h;
+    const render::ViewTransform view = render::computeViewTransform(f.snapshot, options);
+    if (press)  // the mouse probe presses where the pointer is, in the picture's own pixels
+        press_.handleMouse(f, actions_, view, mx, my, inside, ImGui::IsMouseDown(ImGuiMouseButton_Left));
+    if (press) {  // where each cell of a tissue is in the window, for the input tests' pointer
+        ui.cell_centres.clear();
+        for (const Snapshot::CellReadout& c : f.snapshot.cells) {
+            const render::PixelPoint p = view.toPixel(c.centre_x_m, c.centre_y_m);
+            const float x0 = rect.x + static_cast<float>(p.x_px) / sx, y0 = rect.y + static_cast<float>(p.y_px) / sy;
+            ui.cell_centres.push_back({x0, y0, x0, y0});
+        }
+        ui.hovered_cell = -1;
+    }
+    if (inside && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {  // a tissue's cell under the pointer: its numbers
+        const render::WorldPoint p = view.toWorld(mx, my);
+        const int cell = drawCellTooltip(f.snapshot, p.x_m, p.y_m);
+        if (press) ui.hovered_cell = cell;
     }
     view_.bindForDrawing(w, h);
     renderer_.draw(f.snapshot, options);

@@ -46,9 +46,10 @@ float drawMenuBar(const EngineFrame& f, GuiActions& actions, bool recording, boo
         if (ImGui::MenuItem("Large font", "L", ui.large_font)) actions.toggleLargeFont();
         if (ImGui::MenuItem("Compare: a second cell beside it", "C", compare)) actions.toggleCompare();
         ImGui::Separator();
-        const char* names[] = {"Colour by pressure", "Colour by density", "Colour by speed", "Colour by mass"};
-        const char* keys[] = {"1", "2", "3", "4"};
-        for (int i = 0; i < 4; ++i)
+        const char* names[] = {"Colour by pressure",   "Colour by density",    "Colour by speed",
+                               "Colour by mass",       "Colour by cell water", "Colour by cell turgor"};
+        const char* keys[] = {"1", "2", "3", "4", "5", "6"};
+        for (int i = 0; i < 6; ++i)
             if (ImGui::MenuItem(names[i], keys[i], static_cast<int>(ui.field) == i))
                 actions.setField(static_cast<render::Field>(i));
         ImGui::EndMenu();

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/gui/gui_style.hpp"
@@ -63,6 +64,29 @@ void drawPlots(const EngineFrame& f, const std::vector<ReferenceCurve>& referenc
             area_vs_moisture.y.push_back(h.area_m2[i] / f.fresh.area_m2);
         }
     }
+    // A tissue: the mean X_i/X0_i of its surface cells and of its inner cells (they part in surface drying).
+    std::vector<PlotSeries> moisture_lines;
+    if (fresh && h.surface_moisture.size() == h.size()) {
+        PlotSeries surface, inner;
+        surface.colour = kReferenceColours[0];
+        inner.colour = kReferenceColours[1];
+        surface.label = "surface cells";
+        inner.label = "inner cells";
+        for (std::size_t i = 0; i < h.size(); ++i) {
+            if (std::isfinite(h.surface_moisture[i])) {
+                surface.x.push_back(h.time_s[i] * 1e6);
+                surface.y.push_back(h.surface_moisture[i]);
+            }
+            if (std::isfinite(h.inner_moisture[i])) {
+                inner.x.push_back(h.time_s[i] * 1e6);
+                inner.y.push_back(h.inner_moisture[i]);
+            }
+        }
+        moisture.label = "whole tissue";
+        if (!surface.x.empty()) moisture_lines.push_back(std::move(surface));
+        if (!inner.x.empty()) moisture_lines.push_back(std::move(inner));
+    }
+    moisture_lines.push_back(moisture);
     PlotAxes moisture_axes;
     moisture_axes.title = "Water content X/X0" + (fresh ? "   now " + format("%.3f", f.moisture_ratio) : "");
     moisture_axes.x_label = "time t [µs]";
@@ -70,7 +94,7 @@ void drawPlots(const EngineFrame& f, const std::vector<ReferenceCurve>& referenc
     moisture_axes.min_y_span = 0.1;
     moisture_axes.include_y = true;
     moisture_axes.include_y_value = 1.0;
-    plotXY("moisture", moisture_axes, {moisture}, size, waiting);
+    plotXY("moisture", moisture_axes, moisture_lines, size, waiting);
 
     std::vector<PlotSeries> shrinkage;
     PlotSeries equal;  // A/A0 = X/X0: the cell would shrink exactly as much water as it loses

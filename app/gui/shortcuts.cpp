@@ -15,6 +15,7 @@ const ShortcutInfo* shortcutTable(int& count) {
         {"R", "reset the scene"},
         {"[  ]", "previous / next scene"},
         {"1 2 3 4", "colour by pressure / density / speed / mass"},
+        {"5 6", "colour each cell by its water X/X0 / its turgor (a tissue; the cell's own for one cell)"},
         {"F12", "screenshot of the window (PNG, current folder)"},
         {"F9", "start / stop recording a video (MP4, current folder)"},
         {"Tab", "hide / show the controls"},
@@ -42,6 +43,8 @@ void handleShortcuts(const EngineFrame& f, GuiActions& actions, const std::vecto
         case GLFW_KEY_2: actions.setField(render::Field::Density); break;
         case GLFW_KEY_3: actions.setField(render::Field::Speed); break;
         case GLFW_KEY_4: actions.setField(render::Field::Mass); break;
+        case GLFW_KEY_5: actions.setField(render::Field::CellWater); break;
+        case GLFW_KEY_6: actions.setField(render::Field::CellTurgor); break;
         case GLFW_KEY_F12: actions.screenshot(); break;
         case GLFW_KEY_F9: actions.toggleRecording(); break;
         case GLFW_KEY_TAB: actions.toggleHideUi(); break;

@@ -48,6 +48,8 @@ void writeProbe(const std::string& path, const EngineFrame& f, const UiState& ui
             << "stage " << f.stage_index << " " << f.stage_count << "\n"
             << "grab_min_size " << ImGui::GetStyle().GrabMinSize << "\n"
             << "panel_scroll_max " << ui.panel_scroll_max_px << "\n"
+            << "hovered_cell " << ui.hovered_cell << "\n"
+            << "cells " << f.snapshot.cells.size() << "\n"
             << "fluid_particles " << f.snapshot.fluid_x_m.size() << "\n"
             << "accuracy_preset " << f.accuracy_preset << "\n"
             << "field " << static_cast<int>(ui.field) << "\n"
@@ -60,6 +62,9 @@ void writeProbe(const std::string& path, const EngineFrame& f, const UiState& ui
             << "error " << oneLine(f.error) << "\n";
         for (const LiveParameter& p : f.live_parameters) out << "param " << p.table << "." << p.key << " " << p.value << "\n";
         for (const auto& [id, r] : ui.item_rects) out << "rect " << id << " " << r.x0 << " " << r.y0 << " " << r.x1 << " " << r.y1 << "\n";
+        for (std::size_t c = 0; c < ui.cell_centres.size(); ++c)
+            out << "rect cell." << c << " " << ui.cell_centres[c].x0 << " " << ui.cell_centres[c].y0 << " "
+                << ui.cell_centres[c].x1 << " " << ui.cell_centres[c].y1 << "\n";
         for (const auto& [id, v] : ui.editing) out << "editing " << id << " " << v << "\n";
         if (const EngineFrame* b = w.compare_frame) {
             out << "compare 1\n"

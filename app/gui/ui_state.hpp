@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "app/engine_thread/commands.hpp"
 #include "engine/core/water_potential.hpp"
@@ -38,6 +39,8 @@ struct UiState {
     // Where the named controls were drawn this frame (for the --probe file that input tests read).
     std::map<std::string, ItemRect> item_rects;
     float panel_scroll_max_px = 0;  // how far the controls panel scrolls (0: everything fits)
+    int hovered_cell = -1;          // the tissue cell under the pointer (its tooltip shown), -1 for none
+    std::vector<ItemRect> cell_centres;  // each tissue cell's centroid in window pixels (x0, y0) this frame
 
     // One transient line at the bottom of the panel ("screenshot saved to ...").
     std::string notice;

@@ -186,8 +186,8 @@ TEST_CASE("gui input: every documented key does what the shortcut list says") {
     app.press("bracketleft");
     CHECK(app.waitFor([](const Probe& q) { return q.text("scene") == "fresh_cell"; }, 60, &p));
     MESSAGE("] went from fresh_cell to " << next << ", [ came back");
-    // 1-4: the colour field.
-    for (int k : {2, 3, 4, 1}) {
+    // 1-6: the colour field.
+    for (int k : {2, 3, 4, 5, 6, 1}) {
         app.press(std::to_string(k));
         CHECK(app.waitFor([&](const Probe& q) { return q.number("field") == k - 1; }, 10, &p));
     }
@@ -234,6 +234,39 @@ TEST_CASE("gui input: every documented key does what the shortcut list says") {
     CHECK(info.frames >= 12);
     CHECK(info.frames <= static_cast<int>(last - first) + 2);
     // Ctrl+Q: quits with status 0.
+    app.press("ctrl+q");
+    CHECK(app.wait(30) == 0);
+}
+
+TEST_CASE("gui input: the pointer over a tissue's cell shows that cell's numbers, over a gap none") {
+    if (!inputToolsPresent()) return;
+    XServer x(1280, 800);
+    REQUIRE(x.ok());
+    const fs::path dir = freshDir("gui_input_hover");
+    GuiApp app(x, dir.string(), {"--scene", "tissue_surface_drying", "--max-fps", "20"});
+    Probe p;
+    const auto tissueShown = [](const Probe& q) {
+        return q.text("has_scene") == "1" && q.number("cells") == 7 && q.rects.count("cell.6");
+    };
+    REQUIRE_MESSAGE(app.waitFor(tissueShown, 120, &p), app.logText());
+    app.press("space");  // paused, so the cells stay where the probe saw them
+    REQUIRE(app.waitFor([](const Probe& q) { return q.text("running") == "0"; }, 10, &p));
+    for (int c : {0, 3, 6}) {
+        const Rect centre = p.rects.at("cell." + std::to_string(c));
+        app.moveTo(centre.x0, centre.y0);
+        CHECK_MESSAGE(app.waitFor([&](const Probe& q) { return q.number("hovered_cell") == c; }, 10, &p),
+                      "cell " << c << " at " << centre.x0 << ", " << centre.y0 << ": hovered " << p.text("hovered_cell"));
+    }
+    // Midway between the centre cell and its first neighbour lies their shared wall and the lamella gap; off
+    // the tissue altogether (the picture's top-left corner) no cell is hovered either.
+    const Rect a = p.rects.at("cell.0"), b = p.rects.at("cell.1");
+    app.moveTo(std::round(0.5 * (a.x0 + b.x0)), std::round(0.5 * (a.y0 + b.y0)));
+    // (The two bead lines there are t_w + t_ml = 7 um apart, about 10 window pixels at this size.)
+    CHECK(app.waitFor([](const Probe& q) { return q.number("hovered_cell") == -1; }, 10, &p));
+    app.moveTo(std::round(a.x0), std::round(a.y0));
+    REQUIRE(app.waitFor([](const Probe& q) { return q.number("hovered_cell") == 0; }, 10, &p));
+    app.moveTo(10, 40);
+    CHECK(app.waitFor([](const Probe& q) { return q.number("hovered_cell") == -1; }, 10, &p));
     app.press("ctrl+q");
     CHECK(app.wait(30) == 0);
 }

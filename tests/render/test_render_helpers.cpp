@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "render/cell_pick.hpp"
 #include "render/colour_scale.hpp"
 #include "render/field.hpp"
 #include "render/font_atlas.hpp"
@@ -58,6 +59,47 @@ TEST_CASE("fieldValues: speed is the velocity magnitude") {
     CHECK(fieldValues(s, Field::Pressure)[0] == 7.0);
     CHECK(fieldValues(s, Field::Density)[0] == 999.0);
     CHECK(fieldValues(s, Field::Mass)[0] == 2e-15);
+}
+
+TEST_CASE("fieldValues: cell water and cell turgor give each particle its own cell's readout") {
+    Snapshot s;
+    for (int i = 0; i < 5; ++i) addParticle(s, 1e-6 * i, 0, 1e5 * i);
+    s.fluid_cell_start = {0, 3, 5};  // particles 0-2 in cell 0, 3-4 in cell 1
+    s.cells.resize(2);
+    s.cells[0].moisture_ratio = 0.8;
+    s.cells[0].turgor_Pa = 2.5e5;
+    s.cells[1].moisture_ratio = 0.6;
+    s.cells[1].turgor_Pa = 1.0e5;
+    CHECK(fieldValues(s, Field::CellWater) == std::vector<double>{0.8, 0.8, 0.8, 0.6, 0.6});
+    CHECK(fieldValues(s, Field::CellTurgor) == std::vector<double>{2.5e5, 2.5e5, 2.5e5, 1.0e5, 1.0e5});
+    CHECK(fieldUnit(Field::CellTurgor, 3e5).unit == "kPa");
+    // A single cell (no per-cell readouts): every particle shows the cell's own X/X0 and turgor.
+    Snapshot one;
+    addParticle(one, 0, 0, 9e5);
+    addParticle(one, 1e-6, 0, 1e5);
+    one.moisture_ratio = 0.45;
+    one.turgor_Pa = 3e5;
+    CHECK(fieldValues(one, Field::CellWater) == std::vector<double>{0.45, 0.45});
+    CHECK(fieldValues(one, Field::CellTurgor) == std::vector<double>{3e5, 3e5});
+}
+
+TEST_CASE("cellAt: the ring whose wall polygon holds the point, none in a gap or outside") {
+    // Two rings: a square 0..10 um and, right of a 2 um gap, an L-shaped (concave) hexagon 12..22 um.
+    Snapshot s;
+    s.wall_x_m = {0, 10e-6, 10e-6, 0, /* L: */ 12e-6, 22e-6, 22e-6, 17e-6, 17e-6, 12e-6};
+    s.wall_y_m = {0, 0, 10e-6, 10e-6, /* L: */ 0, 0, 5e-6, 5e-6, 10e-6, 10e-6};
+    s.wall_ring_start = {0, 4, 10};
+    CHECK(cellAt(s, 5e-6, 5e-6) == std::optional<std::size_t>(0));
+    CHECK(cellAt(s, 14e-6, 8e-6) == std::optional<std::size_t>(1));   // the L's upright
+    CHECK(cellAt(s, 20e-6, 2e-6) == std::optional<std::size_t>(1));   // the L's foot
+    CHECK_FALSE(cellAt(s, 20e-6, 8e-6).has_value());                  // the L's notch: outside it
+    CHECK_FALSE(cellAt(s, 11e-6, 5e-6).has_value());                  // the gap between the rings
+    CHECK_FALSE(cellAt(s, -1e-6, 5e-6).has_value());                  // left of everything
+    // One ring of all the beads (no ring starts): the square alone.
+    Snapshot square;
+    square.wall_x_m = {0, 10e-6, 10e-6, 0};
+    square.wall_y_m = {0, 0, 10e-6, 10e-6};
+    CHECK(cellAt(square, 9e-6, 9e-6) == std::optional<std::size_t>(0));
 }
 
 TEST_CASE("colour scale: automatic range, diverging range symmetric about zero, flat fields widened") {

@@ -346,6 +346,44 @@ TEST_CASE("flagged particles and beads get a magenta ring") {
     CHECK(magentaNear(0.0, -75e-6, wall_reach_px) == 0);  // bead 75, unflagged
 }
 
+TEST_CASE("broken lamella bonds are drawn in the warning colour across the gap, intact ones not at all") {
+    // Two rings of radius 40 um, 90 um apart: a 10 um gap between bead 0 of the left ring (on +x) and bead 50 of
+    // the right one (on -x); a second bond joins their beads 25 (on +y), far from the gap.
+    Snapshot s = ringSnapshot(40e-6, 100, -45e-6, 0.0);
+    const Snapshot right = ringSnapshot(40e-6, 100, 45e-6, 0.0);
+    s.wall_x_m.insert(s.wall_x_m.end(), right.wall_x_m.begin(), right.wall_x_m.end());
+    s.wall_y_m.insert(s.wall_y_m.end(), right.wall_y_m.begin(), right.wall_y_m.end());
+    s.wall_tension_N.insert(s.wall_tension_N.end(), right.wall_tension_N.begin(), right.wall_tension_N.end());
+    s.wall_ring_start = {0, 100, 200};
+    s.bond_bead_a = {0, 25};
+    s.bond_bead_b = {150, 125};
+    s.bond_broken = {1, 0};
+    RenderOptions options = squareOptions();
+    const RgbaImage image = renderer().render(s, options);
+    const ViewTransform view = computeViewTransform(s, options);
+    const Rgb8 red = options.style.warning;
+    auto redNear = [&](double x_m, double y_m, double reach_px) {
+        const PixelPoint p = view.toPixel(x_m, y_m);
+        int count = 0;
+        for (int y = static_cast<int>(p.y_px - reach_px); y <= static_cast<int>(p.y_px + reach_px); ++y)
+            for (int x = static_cast<int>(p.x_px - reach_px); x <= static_cast<int>(p.x_px + reach_px); ++x)
+                count += maxChannelDifference(pixelAt(image, x, y), red) <= 1;
+        return count;
+    };
+    // The gap's middle, 5 um from either wall's centre line and clear of both bands (3 um half-thickness):
+    // only the torn bond's bar can colour it.
+    CHECK(redNear(0.0, 0.0, 3.0) > 10);
+    // The intact bond between the two tops: nothing red anywhere near it.
+    CHECK(redNear(0.0, 40e-6, 40.0) == 0);
+    // Unbroken, the first bond is not drawn either.
+    s.bond_broken = {0, 0};
+    const RgbaImage intact = renderer().render(s, options);
+    int red_pixels = 0;
+    for (int y = 0; y < intact.height_px; ++y)
+        for (int x = 0; x < intact.width_px; ++x) red_pixels += maxChannelDifference(pixelAt(intact, x, y), red) <= 1;
+    CHECK(red_pixels == 0);
+}
+
 TEST_CASE("labels draw dark text in the header, and without labels the header strip is background") {
     Snapshot s = ringSnapshot();
     addParticle(s, 0.0, 0.0, 1e5);
