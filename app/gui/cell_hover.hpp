@@ -5,8 +5,9 @@
 
 namespace cellsim::app::gui {
 
-// Draws the tooltip when (x_m, y_m), the pointer in metres, lies in a cell of a tissue snapshot. Returns the
-// cell's index, or -1 (a single cell, or no cell under the pointer).
-int drawCellTooltip(const Snapshot& snapshot, double x_m, double y_m);
+// The tissue cell under the pointer at (x_m, y_m) [m], or -1 (a single cell, or no cell there).
+int hoveredCell(const Snapshot& snapshot, double x_m, double y_m);
+// The cell's numbers in a tooltip at the pointer; nothing for -1. Call between ImGui's NewFrame and Render.
+void drawCellTooltip(const Snapshot& snapshot, int cell);
 
 }  // namespace cellsim::app::gui

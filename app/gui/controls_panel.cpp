@@ -136,8 +136,8 @@ void speedControls(GuiActions& actions) {
 void fieldPicker(const EngineFrame& f, GuiActions& actions) {
     UiState& ui = actions.ui();
     label("Colour by  1-6");
-    const char* fields[] = {"pressure (kPa)", "density (kg/m³)", "speed", "particle mass", "cell water X/X0",
-                            "cell turgor (kPa)"};
+    const char* fields[] = {"pressure (kPa)", "density (kg/m³)", "speed", "particle mass", "cell water",
+                            "cell turgor"};
     int field = static_cast<int>(ui.field);
     const float lock_w = ImGui::CalcTextSize("lock range").x + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemSpacing.x * 2;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - lock_w);

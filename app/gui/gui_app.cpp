@@ -322,10 +322,9 @@ void Session::drawOneCell(const EngineFrame& f, UiState& ui, const Rect& rect, d
         }
         ui.hovered_cell = -1;
     }
-    if (inside && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {  // a tissue's cell under the pointer: its numbers
+    if (press && inside && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {  // its tooltip in the next frame's UI
         const render::WorldPoint p = view.toWorld(mx, my);
-        const int cell = drawCellTooltip(f.snapshot, p.x_m, p.y_m);
-        if (press) ui.hovered_cell = cell;
+        ui.hovered_cell = hoveredCell(f.snapshot, p.x_m, p.y_m);
     }
     view_.bindForDrawing(w, h);
     renderer_.draw(f.snapshot, options);
@@ -466,6 +465,7 @@ void Session::drawFrame(const EngineFrame& f) {
         else openCompare(f.scene_path.empty() ? options_.scene_path : f.scene_path);
     }
     const Rect cell = drawUi(f);
+    drawCellTooltip(f.snapshot, ui_.hovered_cell);  // the cell the pointer was over when the picture was drawn
     ImGui::Render();
 
     int fb_w = 0, fb_h = 0;

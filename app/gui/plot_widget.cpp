@@ -153,7 +153,7 @@ void plotXY(const char* id, const PlotAxes& axes, const std::vector<PlotSeries>&
             dl->AddPolyline(points.data(), static_cast<int>(points.size()), s.colour, ImDrawFlags_None, 2.0f);
         }
         if (s.mark_last && n > 0) dl->AddCircleFilled(toScreen(s.x[n - 1], s.y[n - 1]), 5.0f, s.colour);
-        if (!s.label.empty()) {
+        if (!s.label.empty() && !axes.legend_in_title) {
             const float x = legend_x;
             dl->AddRectFilled(ImVec2(x - 20.0f, legend_y), ImVec2(x + legend_w + 4.0f, legend_y + line),
                               IM_COL32(255, 255, 255, 220));
@@ -167,6 +167,17 @@ void plotXY(const char* id, const PlotAxes& axes, const std::vector<PlotSeries>&
         }
     }
     dl->PopClipRect();
+    if (axes.legend_in_title) {  // right-aligned on the title line: a swatch and the label of each series
+        float x = origin.x + size.x;
+        for (auto s = series.rbegin(); s != series.rend(); ++s) {
+            if (s->label.empty()) continue;
+            x -= ImGui::CalcTextSize(s->label.c_str()).x;
+            dl->AddText(ImVec2(x, origin.y), text, s->label.c_str());
+            const float mid = origin.y + 0.5f * line;
+            dl->AddRectFilled(ImVec2(x - 14.0f, mid - 2.0f), ImVec2(x - 4.0f, mid + 2.0f), s->colour);
+            x -= 24.0f;
+        }
+    }
     ImGui::PopID();
 }
 

@@ -23,6 +23,7 @@ struct PlotAxes {
     bool include_x = false, include_y = false;  // autoscale keeps this value in view (e.g. 1 for ratios)
     double include_x_value = 0, include_y_value = 0;
     bool legend_top_left = false;      // else bottom right: put it where the curves are not
+    bool legend_in_title = false;      // the legend in one row at the right of the title line (small plots)
 };
 
 // Draws at the cursor, `size` in pixels including labels. With no data, shows `empty_message` instead.

@@ -70,8 +70,8 @@ void drawPlots(const EngineFrame& f, const std::vector<ReferenceCurve>& referenc
         PlotSeries surface, inner;
         surface.colour = kReferenceColours[0];
         inner.colour = kReferenceColours[1];
-        surface.label = "surface cells";
-        inner.label = "inner cells";
+        surface.label = "surface";
+        inner.label = "inner";
         for (std::size_t i = 0; i < h.size(); ++i) {
             if (std::isfinite(h.surface_moisture[i])) {
                 surface.x.push_back(h.time_s[i] * 1e6);
@@ -82,18 +82,21 @@ void drawPlots(const EngineFrame& f, const std::vector<ReferenceCurve>& referenc
                 inner.y.push_back(h.inner_moisture[i]);
             }
         }
-        moisture.label = "whole tissue";
+        moisture.label = "all";
         if (!surface.x.empty()) moisture_lines.push_back(std::move(surface));
         if (!inner.x.empty()) moisture_lines.push_back(std::move(inner));
     }
     moisture_lines.push_back(moisture);
     PlotAxes moisture_axes;
-    moisture_axes.title = "Water content X/X0" + (fresh ? "   now " + format("%.3f", f.moisture_ratio) : "");
+    // A tissue's legend shares the title line: the title is shorter there.
+    moisture_axes.title = std::string(moisture_lines.size() > 1 ? "Water X/X0" : "Water content X/X0") +
+                          (fresh ? "  now " + format("%.3f", f.moisture_ratio) : "");
     moisture_axes.x_label = "time t [µs]";
     moisture_axes.min_x_span = 1.0;
     moisture_axes.min_y_span = 0.1;
     moisture_axes.include_y = true;
     moisture_axes.include_y_value = 1.0;
+    moisture_axes.legend_in_title = true;
     plotXY("moisture", moisture_axes, moisture_lines, size, waiting);
 
     std::vector<PlotSeries> shrinkage;
