@@ -132,15 +132,23 @@ TEST_CASE("rigid_plates: a run with the plates pressing continues bit for bit fr
     CHECK(a.sim().world().plates.force_a_N > 0);
 }
 
-TEST_CASE("probe: appears at its target, pushes a bead by the contact law from its rim, follows the target at its speed") {
+TEST_CASE("probe: appears at its target as a point, grows to its radius at its speed, pushes a bead by the contact law from its rim, follows the target at its speed") {
     const double r0 = 1.5e-6, f0 = 5e-4, radius = 10e-6;
     World w = twoBeads(50e-6);
-    // The probe centred 0.9 r0 + R_p above the top bead: the bead is 0.9 r0 from its rim.
+    // The probe centred 0.9 r0 + R_p above the top bead: once grown, the bead is 0.9 r0 from its rim.
     auto probe = makeEffect("probe", {{"enabled", 1}, {"target_x_m", 0.0}, {"target_y_m", 50e-6 + radius + 0.9 * r0},
                                       {"speed_m_s", 1.0}});
     probe->configure(w);
     probe->run(Phase::Forces, w);
     CHECK(w.probe.engaged);
+    CHECK(relativeError(w.probe.radius_m, 1.0 * w.dt_s) <= 1e-12);  // one step of growth: speed x dt = 10 nm
+    CHECK(w.wall.fy[0] == 0.0);                                    // a point far from the bead: no force yet
+    // R_p / (speed dt) = 1000 steps to full size, then no further.
+    for (int i = 0; i < 1000; ++i) {
+        clearForces(w);
+        probe->run(Phase::Forces, w);
+    }
+    CHECK(w.probe.radius_m == radius);
     CHECK(relativeError(w.wall.fy[0], -f0 * lj(0.9)) <= 1e-9);  // pushed away from the probe (down)
     CHECK(relativeError(w.probe.force_y_N, f0 * lj(0.9)) <= 1e-9);  // the reaction pushes the probe up
     CHECK(w.wall.fy[1] == 0.0);
@@ -157,6 +165,26 @@ TEST_CASE("probe: appears at its target, pushes a bead by the contact law from i
     probe->run(Phase::Forces, w);
     CHECK_FALSE(w.probe.engaged);
     CHECK(w.wall.fy[0] == 0.0);
+}
+
+TEST_CASE("probe: put down inside the fresh cell (a click on it), it opens a hole in the fluid and the run stays healthy") {
+    // Appearing at full size there, it started with fluid particles inside its rim, each at the bounded force
+    // (f0 x 12.1): the speed monitor stopped that run at step 100, a particle at 722 m/s.
+    Scene scene = compressionScene("compression_fresh");
+    scene.stages = {Stage{"probe at the centre", {change("probe", "enabled", 1), change("probe", "target_x_m", 0.0),
+                                                  change("probe", "target_y_m", 0.0)},
+                          0.0, false, 1.0, false, false}};
+    Runner runner(scene);
+    while (runner.sim().world().step < 3000 && runner.advance(RunTarget{-1, false})) {
+    }
+    CHECK_MESSAGE(runner.healthy(), runner.failure().message);
+    CHECK(relativeError(runner.sim().world().probe.radius_m, 10e-6) <= 1e-12);  // grown to R_p: 10 us at 1 m/s
+    // No fluid particle left inside the disc's rim: each was pushed out as it grew.
+    const World& w = runner.sim().world();
+    double closest_m = 1;
+    for (std::size_t a = 0; a < w.fluid.size(); ++a)
+        closest_m = std::min(closest_m, std::hypot(w.fluid.x[a] - w.probe.x_m, w.fluid.y[a] - w.probe.y_m));
+    CHECK(closest_m > 0.8 * 10e-6);
 }
 
 TEST_CASE("stadium reference: each limit satisfies the equations that define it") {

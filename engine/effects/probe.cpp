@@ -2,6 +2,9 @@
 // target position at up to speed_m_s and pushes wall beads and fluid particles out of it with the repulsive
 // contact law of MODEL §2.4/§2.5, F = f0 [(r0/s)^12 - (r0/s)^4] for s < r0, s the distance from the disc's
 // rim, bounded below 0.8 r0. The disc takes the reaction: the force the cell puts on the probe is recorded.
+// It appears at its target as a point and grows to R_p at speed_m_s, its rim moving no faster than the disc
+// may travel: a probe put down on the cell (a click inside it) would otherwise start with whole layers of
+// particles inside its rim, all at the bounded force at once.
 #include <algorithm>
 #include <cmath>
 
@@ -23,7 +26,7 @@ public:
         f0_N_ = params_.real("strength_N");
         r0_m_ = params_.real("zero_force_distance_m");
         law_ = BoundedLennardJones(r0_m_, 12, 4, 0.0, 0.8);
-        state_.radius_m = radius_m_;
+        state_.radius_m = std::min(state_.radius_m, radius_m_);  // a smaller R_p at once, a larger one grown to
         world.probe = state_;
     }
 
@@ -33,17 +36,18 @@ public:
             world.probe = state_;
             return;
         }
-        if (!state_.engaged) {  // appears at its target
+        if (!state_.engaged) {  // appears at its target, as a point
             state_.engaged = true;
             state_.x_m = target_x_m_;
             state_.y_m = target_y_m_;
+            state_.radius_m = 0;
         }
-        state_.radius_m = radius_m_;
+        const double radius_m = state_.radius_m;
         double fx_sum = 0, fy_sum = 0;
         auto press = [&](double x, double y, double& fx, double& fy) {
             const double dx = x - state_.x_m, dy = y - state_.y_m;
             const double r = std::sqrt(dx * dx + dy * dy);
-            const double s = r - radius_m_;
+            const double s = r - radius_m;
             if (s >= r0_m_ || r == 0.0) return;
             const double f = f0_N_ * law_.forceOverF0(s, s > 0 ? 1.0 / s : 0.0);
             fx += f * dx / r;
@@ -58,7 +62,8 @@ public:
         for (std::size_t a = 0; a < f.size(); ++a) press(f.x[a], f.y[a], f.fx[a], f.fy[a]);
         state_.force_x_N = fx_sum;
         state_.force_y_N = fy_sum;
-        // Move towards the target for the next step, at most speed_m_s.
+        // Grow towards R_p and move towards the target for the next step, each at most speed_m_s.
+        state_.radius_m = std::min(radius_m_, radius_m + speed_m_s_ * world.dt_s);
         const double ex = target_x_m_ - state_.x_m, ey = target_y_m_ - state_.y_m;
         const double dist = std::hypot(ex, ey), step = speed_m_s_ * world.dt_s;
         if (dist <= step) {
