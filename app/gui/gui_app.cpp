@@ -313,7 +313,12 @@ void Session::drawOneCell(const EngineFrame& f, UiState& ui, const Rect& rect, d
     const render::ViewTransform view = render::computeViewTransform(f.snapshot, options);
     if (press)  // the mouse probe presses where the pointer is, in the picture's own pixels
         press_.handleMouse(f, actions_, view, mx, my, inside, ImGui::IsMouseDown(ImGuiMouseButton_Left));
-    if (press) {  // where each cell of a tissue is in the window, for the input tests' pointer
+    if (press) {  // where the picture and each cell of a tissue are in the window, for the input tests' pointer
+        ui.item_rects["picture"] = {rect.x, rect.y, rect.x + rect.w, rect.y + rect.h};
+        const render::WorldPoint pointer = view.toWorld(mx, my);
+        ui.pointer_over_picture = inside;
+        ui.pointer_x_m = pointer.x_m;
+        ui.pointer_y_m = pointer.y_m;
         ui.cell_centres.clear();
         for (const Snapshot::CellReadout& c : f.snapshot.cells) {
             const render::PixelPoint p = view.toPixel(c.centre_x_m, c.centre_y_m);

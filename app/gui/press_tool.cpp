@@ -7,6 +7,7 @@
 
 #include "app/gui/gui_style.hpp"
 #include "app/gui/plot_widget.hpp"
+#include "app/gui/ui_probe.hpp"
 
 namespace cellsim::app::gui {
 namespace {
@@ -50,6 +51,7 @@ void PressTool::draw(const EngineFrame& f, GuiActions& actions, float plot_heigh
     if (!available(f)) return;
     record(f);
     const Snapshot& s = f.snapshot;
+    auto& rects = actions.ui().item_rects;  // where the controls are, for the input tests (--probe)
     ImGui::Spacing();
     ImGui::TextUnformatted("Press");
     ImGui::Separator();
@@ -65,20 +67,24 @@ void PressTool::draw(const EngineFrame& f, GuiActions& actions, float plot_heigh
             set("target_strain", target_strain_);
             set("mode", kGap);
         }
+        rects["press.close"] = lastItemRect();
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("Plates touch the cell, then close at the speed to the strain");
         ImGui::SameLine();
         if (ImGui::Button("Hold") && s.plates_engaged) {
             set("target_strain", s.plate_strain);
             set("mode", kGap);
         }
+        rects["press.hold"] = lastItemRect();
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the gap where it is now: watch the force relax as water leaves");
         ImGui::SameLine();
         if (ImGui::Button("Open")) {
             set("speed_m_s", speed_m_s_);
             set("target_strain", -0.1);
         }
+        rects["press.open"] = lastItemRect();
         ImGui::SameLine();
         if (ImGui::Button("Remove")) set("mode", kOff);
+        rects["press.remove"] = lastItemRect();
         ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
         ImGui::SliderFloat("force [mN]", &target_force_mN_, 0.1f, 10.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
         ImGui::SameLine();
@@ -87,6 +93,7 @@ void PressTool::draw(const EngineFrame& f, GuiActions& actions, float plot_heigh
             set("target_force_N", 1e-3 * target_force_mN_);
             set("mode", kForce);
         }
+        rects["press.hold_force"] = lastItemRect();
         if (s.plates_engaged)
             ImGui::Text("gap %.1f µm  strain %.1f %%  force %.3f mN", 1e6 * s.plate_gap_m, 100 * s.plate_strain,
                         1e3 * s.plate_force_N);
@@ -96,6 +103,7 @@ void PressTool::draw(const EngineFrame& f, GuiActions& actions, float plot_heigh
     if (lists(f, "probe")) {
         if (ImGui::Checkbox("Probe: drag in the picture", &probe_on_) && !probe_on_)
             actions.setParameter("probe", "enabled", 0);
+        rects["press.probe"] = lastItemRect();
         if (s.probe_engaged)
             ImGui::Text("probe force %.3f mN", 1e3 * s.probe_force_N);
     }

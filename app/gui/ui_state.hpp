@@ -41,6 +41,8 @@ struct UiState {
     float panel_scroll_max_px = 0;  // how far the controls panel scrolls (0: everything fits)
     int hovered_cell = -1;          // the tissue cell under the pointer (its tooltip shown), -1 for none
     std::vector<ItemRect> cell_centres;  // each tissue cell's centroid in window pixels (x0, y0) this frame
+    bool pointer_over_picture = false;   // the pointer over the (first) cell picture, and where that is [m]
+    double pointer_x_m = 0, pointer_y_m = 0;
 
     // One transient line at the bottom of the panel ("screenshot saved to ...").
     std::string notice;

@@ -271,6 +271,59 @@ TEST_CASE("gui input: the pointer over a tissue's cell shows that cell's numbers
     CHECK(app.wait(30) == 0);
 }
 
+TEST_CASE("gui input: the Press tool's buttons move the plates, and a drag presses the mouse probe into the cell") {
+    if (!inputToolsPresent()) return;
+    XServer x(1280, 1024);  // tall enough that the Press section is on screen without scrolling
+    REQUIRE(x.ok());
+    const fs::path dir = freshDir("gui_input_press");
+    GuiApp app(x, dir.string(), {"--scene", "compression_fresh", "--size", "1280x1024", "--max-fps", "20"});
+    Probe p;
+    const auto ready = [](const Probe& q) {
+        return q.text("has_scene") == "1" && q.rects.count("press.probe") && q.rects.count("press.close") &&
+               q.rects.count("picture");
+    };
+    REQUIRE_MESSAGE(app.waitFor(ready, 120, &p), app.logText());
+    const Rect picture = p.rects.at("picture");
+    const double mid_y = std::round(0.5 * (picture.y0 + picture.y1));
+    const double left_x = std::round(picture.x0 + 8), centre_x = std::round(0.5 * (picture.x0 + picture.x1));
+
+    // The probe: ticked, then pressed from the picture's left edge (outside the cell) to its middle (inside).
+    app.click(p.rects.at("press.probe"));
+    app.moveTo(left_x, mid_y);
+    REQUIRE(app.waitFor([](const Probe& q) { return q.text("pointer_over_picture") == "1"; }, 10, &p));
+    const double start_x_m = p.number("pointer_x_m");
+    app.xdo("mousedown 1");
+    for (int i = 1; i <= 8; ++i) app.moveTo(std::round(left_x + (centre_x - left_x) * i / 8.0), mid_y);
+    const bool pressing = app.waitFor(
+        [](const Probe& q) { return q.text("probe_engaged") == "1" && q.number("probe_force_N") > 0; }, 60, &p);
+    const double target_x_m = p.number("pointer_x_m");
+    app.xdo("mouseup 1");
+    CHECK_MESSAGE(pressing, "probe engaged " << p.text("probe_engaged") << ", force " << p.text("probe_force_N"));
+    // It went from where the drag began towards the pointer, and the cell's wall holds it back: the turgor
+    // pushes on it (force > 0) before it reaches the pointer at the cell's middle.
+    MESSAGE("probe at x = " << p.number("probe_x_m") << " m, drag from " << start_x_m << " to " << target_x_m
+                            << ", force " << p.number("probe_force_N") << " N");
+    CHECK(p.number("probe_x_m") > start_x_m);
+    CHECK(p.number("probe_x_m") <= target_x_m);
+    // Unticked: the probe leaves the cell.
+    app.click(p.rects.at("press.probe"));
+    CHECK(app.waitFor([](const Probe& q) { return q.text("probe_engaged") == "0"; }, 20, &p));
+
+    // The plates: Close brings them onto the cell and the gap narrows under a growing force; Open widens it.
+    app.click(p.rects.at("press.close"));
+    REQUIRE(app.waitFor([](const Probe& q) { return q.text("plates_engaged") == "1"; }, 60, &p));
+    const double first_gap = p.number("plate_gap_m");
+    CHECK(app.waitFor([&](const Probe& q) { return q.number("plate_gap_m") < 0.95 * first_gap && q.number("plate_force_N") > 0; },
+                      120, &p));
+    const double closed_gap = p.number("plate_gap_m");
+    app.click(p.rects.at("press.open"));
+    CHECK(app.waitFor([&](const Probe& q) { return q.number("plate_gap_m") > closed_gap * 1.02; }, 120, &p));
+    MESSAGE("plates: gap " << first_gap << " m at contact, " << closed_gap << " m closed, " << p.number("plate_gap_m")
+                           << " m opening");
+    app.press("ctrl+q");
+    CHECK(app.wait(30) == 0);
+}
+
 TEST_CASE("gui layout: nothing cut at 1280x720 and 1920x1080, normal and large font (screenshots kept)") {
     if (!inputToolsPresent()) return;
     for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
