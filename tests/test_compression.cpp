@@ -187,6 +187,24 @@ TEST_CASE("probe: put down inside the fresh cell (a click on it), it opens a hol
     CHECK(closest_m > 0.8 * 10e-6);
 }
 
+TEST_CASE("rigid_plates on a tissue: the plates press the seven cells, and the tissue's measurements carry their readings") {
+    Scene scene = compressionScene("tissue_compression");
+    scene.stages = {Stage{"press from the start", {change("rigid_plates", "mode", 1), change("rigid_plates", "speed_m_s", 2.0)},
+                          0.0, false, 1.0, false, false}};
+    Runner runner(scene);
+    const World& w = runner.sim().world();
+    REQUIRE(w.fluid.cells() == 7);
+    while (w.step < 4000 && !(w.plates.engaged && w.plates.force_N() > 0) && runner.advance(RunTarget{-1, false})) {
+    }
+    REQUIRE(w.plates.force_N() > 0);
+    const Measurements m = measure(w);  // what timeseries.csv and summary.json are written from
+    CHECK(m.plate_force_N == w.plates.force_N());
+    CHECK(m.plate_gap_m == w.plates.gap_m);
+    CHECK(m.plate_strain == w.plates.strain());
+    CHECK(m.contact_length_m == w.plates.contactLength_m());
+    CHECK_MESSAGE(runner.healthy(), runner.failure().message);
+}
+
 TEST_CASE("stadium reference: each limit satisfies the equations that define it") {
     StadiumCell c;
     c.rest_length_m = 100 * 2 * 75e-6 * std::sin(kPi / 100);  // the seed wall: 100 chords of a 75 um circle

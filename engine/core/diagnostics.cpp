@@ -12,6 +12,15 @@ namespace cellsim {
 
 namespace {
 
+// The rigid plates' readings, for the one cell or the whole tissue between them.
+void readPlates(const World& world, Measurements& m) {
+    if (!world.plates.engaged) return;
+    m.plate_gap_m = world.plates.gap_m;
+    m.plate_strain = world.plates.strain();
+    m.plate_force_N = world.plates.force_N();
+    m.contact_length_m = world.plates.contactLength_m();
+}
+
 Measurements measureTissue(const World& world) {
     const std::vector<Measurements> cells = measureCells(world);
     Measurements m;
@@ -44,6 +53,7 @@ Measurements measureTissue(const World& world) {
     m.osmotic_Pa = world.osmotic_potential_Pa;
     m.external_Pa = world.external_potential_Pa;
     m.potential_gap_Pa = world.water_potential_gap_Pa;
+    readPlates(world, m);
     if (!cells.empty()) m.water_balance_rel = cells.front().water_balance_rel;
     return m;
 }
@@ -107,12 +117,7 @@ Measurements measure(const World& world) {
     m.osmotic_Pa = world.osmotic_potential_Pa;
     m.external_Pa = world.external_potential_Pa;
     m.potential_gap_Pa = world.water_potential_gap_Pa;
-    if (world.plates.engaged) {
-        m.plate_gap_m = world.plates.gap_m;
-        m.plate_strain = world.plates.strain();
-        m.plate_force_N = world.plates.force_N();
-        m.contact_length_m = world.plates.contactLength_m();
-    }
+    readPlates(world, m);
     if (mass > 0)
         m.water_balance_rel = std::abs((mass - world.initial_fluid_mass_kg) - world.integrated_flux_kg) / mass;
 
