@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "app/engine_thread/engine_thread.hpp"
+#include "app/gui/cell_hover.hpp"
 #include "app/gui/controls_panel.hpp"
 #include "app/gui/gui_actions.hpp"
 #include "app/gui/gui_command.hpp"
@@ -307,11 +308,28 @@ void Session::drawOneCell(const EngineFrame& f, UiState& ui, const Rect& rect, d
     options.panel_label = label;
     // Large-font mode enlarges the picture's text (header, colour bar, scale bar) as much as the panels'.
     options.text_scale = fontPixels(ui.large_font) / fontPixels(false);
-    if (press) {  // the mouse probe presses where the pointer is, in the picture's own pixels
-        const float mx = (io.MousePos.x - rect.x) * sx, my = (io.MousePos.y - rect.y) * sy;
-        const bool inside = !io.WantCaptureMouse && mx >= 0 && my >= 0 && mx < w && my < h;
-        press_.handleMouse(f, actions_, render::computeViewTransform(f.snapshot, options), mx, my, inside,
-                           ImGui::IsMouseDown(ImGuiMouseButton_Left));
+    const float mx = (io.MousePos.x - rect.x) * sx, my = (io.MousePos.y - rect.y) * sy;
+    const bool inside = !io.WantCaptureMouse && mx >= 0 && my >= 0 && mx < w && my < h;
+    const render::ViewTransform view = render::computeViewTransform(f.snapshot, options);
+    if (press)  // the mouse probe presses where the pointer is, in the picture's own pixels
+        press_.handleMouse(f, actions_, view, mx, my, inside, ImGui::IsMouseDown(ImGuiMouseButton_Left));
+    if (press) {  // where the picture and each cell of a tissue are in the window, for the input tests' pointer
+        ui.item_rects["picture"] = {rect.x, rect.y, rect.x + rect.w, rect.y + rect.h};
+        const render::WorldPoint pointer = view.toWorld(mx, my);
+        ui.pointer_over_picture = inside;
+        ui.pointer_x_m = pointer.x_m;
+        ui.pointer_y_m = pointer.y_m;
+        ui.cell_centres.clear();
+        for (const Snapshot::CellReadout& c : f.snapshot.cells) {
+            const render::PixelPoint p = view.toPixel(c.centre_x_m, c.centre_y_m);
+            const float x0 = rect.x + static_cast<float>(p.x_px) / sx, y0 = rect.y + static_cast<float>(p.y_px) / sy;
+            ui.cell_centres.push_back({x0, y0, x0, y0});
+        }
+        ui.hovered_cell = -1;
+    }
+    if (press && inside && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {  // its tooltip in the next frame's UI
+        const render::WorldPoint p = view.toWorld(mx, my);
+        ui.hovered_cell = hoveredCell(f.snapshot, p.x_m, p.y_m);
     }
     view_.bindForDrawing(w, h);
     renderer_.draw(f.snapshot, options);
@@ -452,6 +470,7 @@ void Session::drawFrame(const EngineFrame& f) {
         else openCompare(f.scene_path.empty() ? options_.scene_path : f.scene_path);
     }
     const Rect cell = drawUi(f);
+    drawCellTooltip(f.snapshot, ui_.hovered_cell);  // the cell the pointer was over when the picture was drawn
     ImGui::Render();
 
     int fb_w = 0, fb_h = 0;

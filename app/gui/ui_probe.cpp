@@ -48,7 +48,19 @@ void writeProbe(const std::string& path, const EngineFrame& f, const UiState& ui
             << "stage " << f.stage_index << " " << f.stage_count << "\n"
             << "grab_min_size " << ImGui::GetStyle().GrabMinSize << "\n"
             << "panel_scroll_max " << ui.panel_scroll_max_px << "\n"
+            << "hovered_cell " << ui.hovered_cell << "\n"
+            << "cells " << f.snapshot.cells.size() << "\n"
             << "fluid_particles " << f.snapshot.fluid_x_m.size() << "\n"
+            << "plates_engaged " << f.snapshot.plates_engaged << "\n"
+            << "plate_gap_m " << f.snapshot.plate_gap_m << "\n"
+            << "plate_force_N " << f.snapshot.plate_force_N << "\n"
+            << "probe_engaged " << f.snapshot.probe_engaged << "\n"
+            << "probe_x_m " << f.snapshot.probe_x_m << "\n"
+            << "probe_y_m " << f.snapshot.probe_y_m << "\n"
+            << "probe_force_N " << f.snapshot.probe_force_N << "\n"
+            << "pointer_over_picture " << ui.pointer_over_picture << "\n"
+            << "pointer_x_m " << ui.pointer_x_m << "\n"
+            << "pointer_y_m " << ui.pointer_y_m << "\n"
             << "accuracy_preset " << f.accuracy_preset << "\n"
             << "field " << static_cast<int>(ui.field) << "\n"
             << "large_font " << ui.large_font << "\n"
@@ -60,6 +72,9 @@ void writeProbe(const std::string& path, const EngineFrame& f, const UiState& ui
             << "error " << oneLine(f.error) << "\n";
         for (const LiveParameter& p : f.live_parameters) out << "param " << p.table << "." << p.key << " " << p.value << "\n";
         for (const auto& [id, r] : ui.item_rects) out << "rect " << id << " " << r.x0 << " " << r.y0 << " " << r.x1 << " " << r.y1 << "\n";
+        for (std::size_t c = 0; c < ui.cell_centres.size(); ++c)
+            out << "rect cell." << c << " " << ui.cell_centres[c].x0 << " " << ui.cell_centres[c].y0 << " "
+                << ui.cell_centres[c].x1 << " " << ui.cell_centres[c].y1 << "\n";
         for (const auto& [id, v] : ui.editing) out << "editing " << id << " " << v << "\n";
         if (const EngineFrame* b = w.compare_frame) {
             out << "compare 1\n"

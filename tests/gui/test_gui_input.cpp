@@ -186,8 +186,8 @@ TEST_CASE("gui input: every documented key does what the shortcut list says") {
     app.press("bracketleft");
     CHECK(app.waitFor([](const Probe& q) { return q.text("scene") == "fresh_cell"; }, 60, &p));
     MESSAGE("] went from fresh_cell to " << next << ", [ came back");
-    // 1-4: the colour field.
-    for (int k : {2, 3, 4, 1}) {
+    // 1-6: the colour field.
+    for (int k : {2, 3, 4, 5, 6, 1}) {
         app.press(std::to_string(k));
         CHECK(app.waitFor([&](const Probe& q) { return q.number("field") == k - 1; }, 10, &p));
     }
@@ -234,6 +234,92 @@ TEST_CASE("gui input: every documented key does what the shortcut list says") {
     CHECK(info.frames >= 12);
     CHECK(info.frames <= static_cast<int>(last - first) + 2);
     // Ctrl+Q: quits with status 0.
+    app.press("ctrl+q");
+    CHECK(app.wait(30) == 0);
+}
+
+TEST_CASE("gui input: the pointer over a tissue's cell shows that cell's numbers, over a gap none") {
+    if (!inputToolsPresent()) return;
+    XServer x(1280, 800);
+    REQUIRE(x.ok());
+    const fs::path dir = freshDir("gui_input_hover");
+    GuiApp app(x, dir.string(), {"--scene", "tissue_surface_drying", "--max-fps", "20"});
+    Probe p;
+    const auto tissueShown = [](const Probe& q) {
+        return q.text("has_scene") == "1" && q.number("cells") == 7 && q.rects.count("cell.6");
+    };
+    REQUIRE_MESSAGE(app.waitFor(tissueShown, 120, &p), app.logText());
+    app.press("space");  // paused, so the cells stay where the probe saw them
+    REQUIRE(app.waitFor([](const Probe& q) { return q.text("running") == "0"; }, 10, &p));
+    for (int c : {0, 3, 6}) {
+        const Rect centre = p.rects.at("cell." + std::to_string(c));
+        app.moveTo(centre.x0, centre.y0);
+        CHECK_MESSAGE(app.waitFor([&](const Probe& q) { return q.number("hovered_cell") == c; }, 10, &p),
+                      "cell " << c << " at " << centre.x0 << ", " << centre.y0 << ": hovered " << p.text("hovered_cell"));
+    }
+    // Midway between the centre cell and its first neighbour lies their shared wall and the lamella gap; off
+    // the tissue altogether (the picture's top-left corner) no cell is hovered either.
+    const Rect a = p.rects.at("cell.0"), b = p.rects.at("cell.1");
+    app.moveTo(std::round(0.5 * (a.x0 + b.x0)), std::round(0.5 * (a.y0 + b.y0)));
+    // (The two bead lines there are t_w + t_ml = 7 um apart, about 10 window pixels at this size.)
+    CHECK(app.waitFor([](const Probe& q) { return q.number("hovered_cell") == -1; }, 10, &p));
+    app.moveTo(std::round(a.x0), std::round(a.y0));
+    REQUIRE(app.waitFor([](const Probe& q) { return q.number("hovered_cell") == 0; }, 10, &p));
+    app.moveTo(10, 40);
+    CHECK(app.waitFor([](const Probe& q) { return q.number("hovered_cell") == -1; }, 10, &p));
+    app.press("ctrl+q");
+    CHECK(app.wait(30) == 0);
+}
+
+TEST_CASE("gui input: the Press tool's buttons move the plates, and a drag presses the mouse probe into the cell") {
+    if (!inputToolsPresent()) return;
+    XServer x(1280, 1024);  // tall enough that the Press section is on screen without scrolling
+    REQUIRE(x.ok());
+    const fs::path dir = freshDir("gui_input_press");
+    GuiApp app(x, dir.string(), {"--scene", "compression_fresh", "--size", "1280x1024", "--max-fps", "20"});
+    Probe p;
+    const auto ready = [](const Probe& q) {
+        return q.text("has_scene") == "1" && q.rects.count("press.probe") && q.rects.count("press.close") &&
+               q.rects.count("picture");
+    };
+    REQUIRE_MESSAGE(app.waitFor(ready, 120, &p), app.logText());
+    const Rect picture = p.rects.at("picture");
+    const double mid_y = std::round(0.5 * (picture.y0 + picture.y1));
+    const double left_x = std::round(picture.x0 + 8), centre_x = std::round(0.5 * (picture.x0 + picture.x1));
+
+    // The probe: ticked, then pressed from the picture's left edge (outside the cell) to its middle (inside).
+    app.click(p.rects.at("press.probe"));
+    app.moveTo(left_x, mid_y);
+    REQUIRE(app.waitFor([](const Probe& q) { return q.text("pointer_over_picture") == "1"; }, 10, &p));
+    const double start_x_m = p.number("pointer_x_m");
+    app.xdo("mousedown 1");
+    for (int i = 1; i <= 8; ++i) app.moveTo(std::round(left_x + (centre_x - left_x) * i / 8.0), mid_y);
+    const bool pressing = app.waitFor(
+        [](const Probe& q) { return q.text("probe_engaged") == "1" && q.number("probe_force_N") > 0; }, 60, &p);
+    const double target_x_m = p.number("pointer_x_m");
+    app.xdo("mouseup 1");
+    CHECK_MESSAGE(pressing, "probe engaged " << p.text("probe_engaged") << ", force " << p.text("probe_force_N"));
+    // It went from where the drag began towards the pointer, and the cell's wall holds it back: the turgor
+    // pushes on it (force > 0) before it reaches the pointer at the cell's middle.
+    MESSAGE("probe at x = " << p.number("probe_x_m") << " m, drag from " << start_x_m << " to " << target_x_m
+                            << ", force " << p.number("probe_force_N") << " N");
+    CHECK(p.number("probe_x_m") > start_x_m);
+    CHECK(p.number("probe_x_m") <= target_x_m);
+    // Unticked: the probe leaves the cell.
+    app.click(p.rects.at("press.probe"));
+    CHECK(app.waitFor([](const Probe& q) { return q.text("probe_engaged") == "0"; }, 20, &p));
+
+    // The plates: Close brings them onto the cell and the gap narrows under a growing force; Open widens it.
+    app.click(p.rects.at("press.close"));
+    REQUIRE(app.waitFor([](const Probe& q) { return q.text("plates_engaged") == "1"; }, 60, &p));
+    const double first_gap = p.number("plate_gap_m");
+    CHECK(app.waitFor([&](const Probe& q) { return q.number("plate_gap_m") < 0.95 * first_gap && q.number("plate_force_N") > 0; },
+                      120, &p));
+    const double closed_gap = p.number("plate_gap_m");
+    app.click(p.rects.at("press.open"));
+    CHECK(app.waitFor([&](const Probe& q) { return q.number("plate_gap_m") > closed_gap * 1.02; }, 120, &p));
+    MESSAGE("plates: gap " << first_gap << " m at contact, " << closed_gap << " m closed, " << p.number("plate_gap_m")
+                           << " m opening");
     app.press("ctrl+q");
     CHECK(app.wait(30) == 0);
 }
