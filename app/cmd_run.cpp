@@ -85,12 +85,19 @@ int runScene(const RunArgs& a) {
                  sim.scene().name.c_str(), sim.world().fluid.size(), sim.world().wall.size(), budget.dt_s,
                  budget.limit_s, budget.binding.c_str());
 
-    TimeseriesWriter timeseries((out / "timeseries.csv").string());
+    const bool tissue = isTissue(sim.world());
+    TimeseriesWriter timeseries((out / "timeseries.csv").string(), tissue);
     std::unique_ptr<CellsWriter> cells;  // a tissue's cells, one row each per timeseries row
-    if (isTissue(sim.world())) cells = std::make_unique<CellsWriter>((out / "cells.csv").string());
+    if (tissue) cells = std::make_unique<CellsWriter>((out / "cells.csv").string());
     auto writeRow = [&](const Measurements& m) {
-        timeseries.write(m);
-        if (cells) cells->write(sim.world());
+        const std::vector<double>& fresh = runner.protocol().freshCellWater();
+        if (tissue) {
+            const TissueReadout t = readTissue(sim.world(), readCells(sim.world(), fresh));
+            timeseries.write(m, &t);
+        } else {
+            timeseries.write(m);
+        }
+        if (cells) cells->write(sim.world(), fresh);
     };
     std::unique_ptr<VtkSeries> vtk;  // ParaView output, scheduled by simulated time like the rows
     double next_vtk = 0;

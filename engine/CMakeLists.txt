@@ -11,7 +11,8 @@ target_include_directories(cellsim_snapshot INTERFACE ${PROJECT_SOURCE_DIR})
 # the CSV reader.
 add_library(cellsim_core STATIC
   core/atomic_file.cpp core/cell_view.cpp core/csv_table.cpp core/diagnostics.cpp core/geometry.cpp core/kernel.cpp
-  core/param.cpp core/rim_pressure.cpp core/shape_metrics.cpp core/text_format.cpp core/turgor.cpp core/water_potential.cpp
+  core/param.cpp core/rim_pressure.cpp core/shape_metrics.cpp core/text_format.cpp core/tissue_outline.cpp
+  core/tissue_readout.cpp core/turgor.cpp core/water_potential.cpp
   core/worker_pool.cpp core/world.cpp
   core/world_state.cpp)
 target_include_directories(cellsim_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -26,7 +27,7 @@ add_library(cellsim_effects STATIC
   effects/smoothing_rescale.cpp effects/turgor_law.cpp effects/wall_bending.cpp effects/wall_contraction.cpp
   effects/wall_dashpot.cpp effects/wall_fluid_contact.cpp effects/wall_mass_scaling.cpp effects/wall_spring.cpp
   effects/wall_stiffening.cpp effects/wall_wall_repulsion.cpp effects/xsph.cpp effects/lamella_bonds.cpp
-  effects/cell_to_cell_transport.cpp)
+  effects/lamella_failure.cpp effects/cell_to_cell_transport.cpp)
 target_link_libraries(cellsim_effects PUBLIC cellsim_core)
 
 # Scene files: parsing, the core parameter tables, accuracy presets, the initial state.

@@ -53,6 +53,21 @@ struct Snapshot {
 
     // Particles a health check flagged (indices into the fluid arrays / wall arrays); drawn highlighted.
     std::vector<std::uint32_t> flagged_fluid, flagged_wall;
+    // A tissue's cells (empty for a single cell): fluid particles of cell c are fluid_cell_start[c] ..
+    // fluid_cell_start[c + 1] - 1, and its wall is ring c.
+    std::vector<std::uint32_t> fluid_cell_start;
+    struct CellReadout {
+        double moisture_ratio = 1;              // X_i/X0_i: the cell's water over its fresh water (1 without one)
+        double turgor_Pa = 0;                   // P_i, the cell's interior mean pressure (MODEL §3.4) [Pa]
+        double osmotic_Pa = 0;                  // Pi_i [Pa]
+        double area_m2 = 0;                     // the cell's wall polygon area [m^2]
+        double centre_x_m = 0, centre_y_m = 0;  // that polygon's centroid [m]
+        bool surface = false;                   // the cell has an exposed wall
+    };
+    std::vector<CellReadout> cells;
+    // Lamella bonds between beads of neighbouring rings (indices into the wall arrays), and which have broken.
+    std::vector<std::uint32_t> bond_bead_a, bond_bead_b;
+    std::vector<std::uint8_t> bond_broken;
 
     // Scalars for labels and plots.
     double turgor_Pa = 0.0;            // interior volume-weighted mean pressure (MODEL §3.4)

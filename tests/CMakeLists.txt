@@ -6,7 +6,8 @@ add_executable(engine_tests
   test_main.cpp test_kernels.cpp test_geometry.cpp test_effects.cpp test_effect_selection.cpp
   test_scene_input.cpp test_physics.cpp test_state.cpp test_drying.cpp test_drying_mechanisms.cpp
   test_worker_pool.cpp test_fluid_pair_pass.cpp test_water_potential.cpp test_effect_physics.cpp test_compression.cpp
-  test_csv_table.cpp test_text_format.cpp test_tissue.cpp test_tissue_water.cpp)
+  test_csv_table.cpp test_text_format.cpp test_tissue.cpp test_tissue_water.cpp
+  test_tissue_features.cpp)
 target_link_libraries(engine_tests PRIVATE cellsim_engine doctest::doctest)
 target_compile_definitions(engine_tests PRIVATE
   CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"

@@ -182,7 +182,7 @@ TEST_CASE("lamella_bonds: one bond per facing bead pair, none stressed at set-up
     int per_flat = 0;
     for (int m = -17; m <= 17; ++m)
         if (std::abs(m * kPerimeter_m / 102) <= reach) ++per_flat;
-    CHECK(w.lamella_bonds == static_cast<std::size_t>(12 * per_flat));
+    CHECK(w.lamella_bonds.size() == static_cast<std::size_t>(12 * per_flat));
 }
 
 TEST_CASE("tissue_fresh, 7 cells: each cell at P = Psi_e - Pi within 0.5 %, shared walls straight, none crossed") {
@@ -195,6 +195,10 @@ TEST_CASE("tissue_fresh, 7 cells: each cell at P = Psi_e - Pi within 0.5 %, shar
     const World& w = runner.sim().world();
     const std::vector<Measurements> cells = measureCells(w);
     REQUIRE(cells.size() == 7);
+    // Inflation presses the shared walls together: no bond of the scene's lamella_failure has broken.
+    REQUIRE(runner.sim().hasEffect("lamella_failure"));
+    REQUIRE_FALSE(w.lamella_bonds.empty());
+    for (const World::LamellaBond& b : w.lamella_bonds) CHECK_FALSE(b.broken);
     for (const Measurements& c : cells) {
         // The scene's tolerance on |Psi_c - Psi_e| at the steady state is 1 kPa: 0.33 % of 300 kPa.
         CHECK(c.turgor_Pa == rel(300e3, 5e-3));

@@ -390,7 +390,7 @@ void EngineThread::publish() {
     f.stage_index = protocol.stageIndex();
     f.stage_label = f.stage_index < scene.stages.size() ? scene.stages[f.stage_index].label : "";
 
-    f.snapshot = sim.snapshot();
+    f.snapshot = runner_->snapshot();  // with a tissue's cells and bonds
     f.snapshot.moisture_ratio = f.fresh.valid ? f.moisture_ratio : 1.0;
     f.snapshot.area_ratio = f.fresh.valid ? f.area_ratio : 1.0;
     const HealthReport& failure = runner_->failure();

@@ -1,5 +1,7 @@
 #include "engine/core/world.hpp"
 
+#include <algorithm>
+
 #include "engine/core/worker_pool.hpp"
 
 namespace cellsim {
@@ -37,6 +39,27 @@ void FluidState::setCells(std::vector<std::uint32_t> starts) {
     cell.resize(x.size());
     for (std::size_t c = 0; c + 1 < cell_start.size(); ++c)
         for (std::uint32_t a = cell_start[c]; a < cell_start[c + 1]; ++a) cell[a] = static_cast<std::uint32_t>(c);
+}
+
+void World::updateCellContacts() {
+    // The bonds are the definition of the shared length (TISSUE §T3): a broken bond takes its length with it.
+    double l0_m = 0;
+    for (double l : wall.rest_length_m) l0_m += l / static_cast<double>(wall.size());
+    std::vector<std::uint32_t> ring(wall.size());
+    for (std::size_t r = 0; r < wall.rings(); ++r)
+        for (std::size_t k = wall.ringBegin(r); k < wall.ringEnd(r); ++k) ring[k] = static_cast<std::uint32_t>(r);
+    std::vector<CellContact> contacts;
+    for (const LamellaBond& b : lamella_bonds) {
+        if (b.broken) continue;
+        const std::uint32_t i = std::min(ring[b.a], ring[b.b]), j = std::max(ring[b.a], ring[b.b]);
+        auto it = std::find_if(contacts.begin(), contacts.end(), [&](const CellContact& c) { return c.i == i && c.j == j; });
+        if (it == contacts.end()) it = contacts.insert(contacts.end(), CellContact{i, j, 0.0});
+        it->shared_length_m += l0_m;
+    }
+    std::sort(contacts.begin(), contacts.end(), [](const CellContact& x, const CellContact& y) {
+        return x.i != y.i ? x.i < y.i : x.j < y.j;
+    });
+    cell_contacts = std::move(contacts);
 }
 
 double World::fluidMass() const { return sumOf(pool, fluid.mass); }

@@ -177,7 +177,16 @@ struct World {
     double wall_thickness_m = 6e-6;        // t_w
     double lamella_thickness_m = 0;        // t_ml between a tissue's neighbouring walls (TISSUE §T1)
     std::vector<std::uint8_t> cell_surface;  // 1 for a tissue's cell with an exposed wall (the outer ring)
-    std::size_t lamella_bonds = 0;         // bonds between neighbouring walls (written by lamella_bonds)
+    // Middle lamella bonds between beads a < b of two rings (TISSUE §T2): |x_b - x_a| and the slide along a's
+    // wall at set-up [m], and whether the bond has broken (lamella_failure). Formed by lamella_bonds and kept
+    // with its state (the broken flags with lamella_failure's), so the world's own state format does not
+    // carry them.
+    struct LamellaBond {
+        std::uint32_t a = 0, b = 0;
+        double rest_m = 0, slide0_m = 0;
+        bool broken = false;
+    };
+    std::vector<LamellaBond> lamella_bonds;
     // Neighbouring cells i < j of a tissue and the wall length they share, bond count x mean l0 [m] (TISSUE
     // §T3; written by lamella_bonds, empty without it): what cell-to-cell water and surface drying exchange over.
     struct CellContact {
@@ -185,6 +194,8 @@ struct World {
         double shared_length_m = 0;
     };
     std::vector<CellContact> cell_contacts;
+    // cell_contacts from the intact lamella bonds: each pair of rings' bond count x the mean rest length l0.
+    void updateCellContacts();
     // Each cell's osmotic potential Pi_i at the last transport step [Pa] (written by osmotic_transport in a
     // tissue, which owns the solute law; read by cell_to_cell_transport).
     std::vector<double> cell_osmotic_potential_Pa;

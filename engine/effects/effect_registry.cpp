@@ -24,6 +24,7 @@ const std::vector<EffectInfo>& effectRegistry() {
         effects::continuityDensityInfo(), effects::pressureInfo(),       effects::morrisViscosityInfo(),
         effects::wallFluidContactInfo(),  effects::wallSpringInfo(),     effects::wallDashpotInfo(),
         effects::wallBendingInfo(),       effects::wallWallRepulsionInfo(), effects::lamellaBondsInfo(),
+        effects::lamellaFailureInfo(),  // after lamella_bonds: its configure restores the broken flags
         effects::settlingDampingInfo(),
         effects::leapfrogInfo(),          effects::xsphInfo(),           effects::osmoticTransportInfo(),
         effects::cellToCellTransportInfo(),  // after osmotic_transport: it reads each cell's Pi from it
@@ -54,6 +55,8 @@ std::string missingEffectDependency(const std::vector<std::string>& listed) {
     if (has("cell_to_cell_transport") && (!has("osmotic_transport") || !has("lamella_bonds")))
         return "'cell_to_cell_transport' needs 'osmotic_transport' (each cell's osmotic potential) and "
                "'lamella_bonds' (the length two cells share, TISSUE §T3): list both";
+    if (has("lamella_failure") && !has("lamella_bonds"))
+        return "'lamella_failure' needs 'lamella_bonds' (the bonds that break, TISSUE §T2): list it";
     return {};
 }
 

@@ -13,6 +13,7 @@ EffectInfo wallDashpotInfo();         // wall_dashpot.cpp         MODEL §2.2
 EffectInfo wallBendingInfo();         // wall_bending.cpp         MODEL §2.3
 EffectInfo wallWallRepulsionInfo();   // wall_wall_repulsion.cpp  MODEL §2.5
 EffectInfo lamellaBondsInfo();        // lamella_bonds.cpp        TISSUE §T2
+EffectInfo lamellaFailureInfo();      // lamella_failure.cpp      TISSUE §T2 (optional failure)
 EffectInfo settlingDampingInfo();     // settling_damping.cpp     MODEL §0.4 P9
 EffectInfo wallMassScalingInfo();     // wall_mass_scaling.cpp    MODEL §5.3, §0.4 P9
 EffectInfo leapfrogInfo();            // leapfrog.cpp             MODEL §5.1

@@ -5,7 +5,8 @@
 // a central spring against opening and closing, and a spring against the walls sliding past each other, both
 // from U (so they conserve energy, momentum and angular momentum: s is unchanged by a rotation); the slide's
 // gradient also acts on a's two neighbours through t. Dashpots c = 2 zeta sqrt(k m_w / 2) damp the relative
-// velocity along d and along t.
+// velocity along d and along t. The bonds live in World::lamella_bonds (the snapshot, the outputs and
+// lamella_failure read them); a broken one acts no more.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -37,8 +38,8 @@ public:
         // The bonds are formed once, from the walls at set-up (configure runs again after parameter changes).
         if (!formed_) formBonds(world, params_.real("bond_radius_ratio") * (world.wall_thickness_m + t_ml));
         formed_ = true;
-        world.lamella_bonds = a_.size();
-        writeContacts(world, l0);
+        publishBonds(world);
+        world.updateCellContacts();
     }
     void run(Phase, World& world) override {
         auto& w = world.wall;
@@ -46,8 +47,9 @@ public:
         const double c_n_N_s_m = 2.0 * zeta_ * std::sqrt(k_n_N_m_ * 0.5 * w.bead_mass_kg);
         const double c_t_N_s_m = 2.0 * zeta_ * std::sqrt(k_t_N_m_ * 0.5 * w.bead_mass_kg);
         double energy = 0;
-        for (std::size_t q = 0; q < a_.size(); ++q) {
-            const std::size_t a = a_[q], b = b_[q], ap = w.next(a), am = w.prev(a);
+        for (const World::LamellaBond& bond : world.lamella_bonds) {
+            if (bond.broken) continue;
+            const std::size_t a = bond.a, b = bond.b, ap = w.next(a), am = w.prev(a);
             const double dx = w.x[b] - w.x[a], dy = w.y[b] - w.y[a];
             const double r = std::sqrt(dx * dx + dy * dy);
             const double ux = w.x[ap] - w.x[am], uy = w.y[ap] - w.y[am];
@@ -57,11 +59,11 @@ public:
             const double nx = ty, ny = -tx;  // a's wall normal (outward for a counter-clockwise ring)
             const double dvx = w.vx_pred[b] - w.vx_pred[a], dvy = w.vy_pred[b] - w.vy_pred[a];
             // Normal: central spring and dashpot, force on b along e.
-            const double stretch = r - rest_m_[q];
+            const double stretch = r - bond.rest_m;
             const double fn = -k_n_N_m_ * stretch - c_n_N_s_m * (dvx * ex + dvy * ey);
             // Tangential: slide s along a's wall; force on b along t, and on a's neighbours along n.
             const double s = dx * tx + dy * ty, d_n = dx * nx + dy * ny;
-            const double slide = s - slide0_m_[q];
+            const double slide = s - bond.slide0_m;
             const double ft = -k_t_N_m_ * slide - c_t_N_s_m * (dvx * tx + dvy * ty);
             const double fnb = -k_t_N_m_ * slide * d_n / L;  // on next(a); minus it on prev(a)
             w.fx[b] += fn * ex + ft * tx;
@@ -79,7 +81,7 @@ public:
     StepLimit stepLimit(const World& world) const override {
         // The stiffer bond spring on the reduced mass m_w/2 of its two beads: 2/omega (MODEL §5.3).
         const double k = std::max(k_n_N_m_, k_t_N_m_);
-        if (k <= 0 || a_.empty()) return {};
+        if (k <= 0 || world.lamella_bonds.empty()) return {};
         return {2.0 / std::sqrt(2.0 * k / world.wall.bead_mass_kg), "lamella bond 2/omega"};
     }
     void serializeState(StateArchive& ar) override {
@@ -92,24 +94,15 @@ public:
     }
 
 private:
-    // The length each pair of cells shares, bond count x mean l0 (TISSUE §T3). The bonds are its definition, so
-    // the water effects read it from the world instead of finding neighbours again from the geometry, and a
-    // bond taken out would take its length with it. Ring r is cell r.
-    void writeContacts(World& world, double l0_m) const {
-        const auto& w = world.wall;
-        const std::vector<std::uint32_t> ring = ringOfBead(w);
-        std::vector<World::CellContact> contacts;
-        for (std::size_t q = 0; q < a_.size(); ++q) {
-            const std::uint32_t i = std::min(ring[a_[q]], ring[b_[q]]), j = std::max(ring[a_[q]], ring[b_[q]]);
-            auto it = std::find_if(contacts.begin(), contacts.end(),
-                                   [&](const World::CellContact& c) { return c.i == i && c.j == j; });
-            if (it == contacts.end()) it = contacts.insert(contacts.end(), World::CellContact{i, j, 0.0});
-            it->shared_length_m += l0_m;
-        }
-        std::sort(contacts.begin(), contacts.end(), [](const World::CellContact& x, const World::CellContact& y) {
-            return x.i != y.i ? x.i < y.i : x.j < y.j;
-        });
-        world.cell_contacts = std::move(contacts);
+    // The formed bonds into the world's list; a list that already holds them keeps its broken flags
+    // (lamella_failure's record, which that effect's configure writes again after a load).
+    void publishBonds(World& world) const {
+        auto& list = world.lamella_bonds;
+        bool same = list.size() == a_.size();
+        for (std::size_t q = 0; same && q < a_.size(); ++q) same = list[q].a == a_[q] && list[q].b == b_[q];
+        if (same) return;
+        list.assign(a_.size(), World::LamellaBond{});
+        for (std::size_t q = 0; q < a_.size(); ++q) list[q] = {a_[q], b_[q], rest_m_[q], slide0_m_[q], false};
     }
 
     // Bead a to the nearest bead of another ring within reach_m; each pair once (a < b, both nearest-first).
@@ -140,8 +133,9 @@ private:
 
     double k_n_N_m_ = 0, k_t_N_m_ = 0, zeta_ = 0;
     bool formed_ = false;
-    std::vector<std::uint32_t> a_, b_;       // bonded beads (a < b)
-    std::vector<double> rest_m_, slide0_m_;  // |d| and s at set-up [m]
+    // The bonds as formed (the state this effect saves): bonded beads (a < b), |d| and s at set-up [m].
+    std::vector<std::uint32_t> a_, b_;
+    std::vector<double> rest_m_, slide0_m_;
 };
 
 const std::vector<ParamSpec>& specs() {

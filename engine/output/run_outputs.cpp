@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "engine/core/cell_view.hpp"
+
 namespace cellsim {
 
 namespace {
@@ -13,14 +15,31 @@ const char* kColumns =
     "water_balance_rel,max_speed_m_s,density_ratio_min,density_ratio_max,fluid_outside,"
     "plate_gap_m,plate_strain,plate_force_N,contact_length_m";
 
-void row(std::ostream& o, const Measurements& m) {
+void row(std::ostream& o, const Measurements& m, bool end_line = true) {
     o << m.time_s << ',' << m.step << ',' << m.turgor_Pa << ',' << m.turgor_all_Pa << ',' << m.young_laplace_Pa << ','
       << m.osmotic_Pa << ',' << m.external_Pa << ',' << m.mass_kg << ',' << m.area_m2 << ',' << m.perimeter_m << ','
       << m.hull_perimeter_m << ',' << m.d_eq_m << ',' << m.d_feret_m << ',' << m.major_m << ',' << m.minor_m << ','
       << m.mean_tension_N << ',' << m.hoop_strain << ',' << m.kinetic_J << ',' << m.wall_elastic_J << ','
       << m.water_balance_rel << ',' << m.max_speed_m_s << ',' << m.density_ratio_min << ',' << m.density_ratio_max
       << ',' << m.fluid_outside << ',' << m.plate_gap_m << ',' << m.plate_strain << ',' << m.plate_force_N << ','
-      << m.contact_length_m << '\n';
+      << m.contact_length_m;
+    if (end_line) o << '\n';
+}
+
+// A tissue's columns of timeseries.csv, after the cell's.
+const char* kTissueColumns =
+    ",cells_X_over_X0_mean,cells_X_over_X0_sd,cells_X_over_X0_min,cells_X_over_X0_max,cells_turgor_mean_Pa,"
+    "cells_turgor_sd_Pa,cells_turgor_min_Pa,cells_turgor_max_Pa,cells_area_mean_m2,cells_area_sd_m2,cells_area_min_m2,"
+    "cells_area_max_m2,inner_X_over_X0,surface_X_over_X0,inner_turgor_Pa,surface_turgor_Pa,inner_area_m2,"
+    "surface_area_m2,outline_area_m2,space_area_m2,space_fraction,bonds_intact,bonds_broken,max_lamella_strain";
+
+void tissueRow(std::ostream& o, const TissueReadout& t) {
+    for (const Spread* s : {&t.moisture_ratio, &t.turgor_Pa, &t.area_m2})
+        o << ',' << s->mean << ',' << s->sd << ',' << s->min << ',' << s->max;
+    o << ',' << t.inner_moisture_ratio << ',' << t.surface_moisture_ratio << ',' << t.inner_turgor_Pa << ','
+      << t.surface_turgor_Pa << ',' << t.inner_area_m2 << ',' << t.surface_area_m2 << ',' << t.outline_area_m2 << ','
+      << t.space_area_m2 << ',' << t.space_fraction << ',' << t.bonds_intact << ',' << t.bonds_broken << ','
+      << t.max_lamella_strain;
 }
 
 // JSON numbers: non-finite values are not JSON, write null.
@@ -52,24 +71,32 @@ std::string quote(const std::string& s) {
 }
 }  // namespace
 
-TimeseriesWriter::TimeseriesWriter(const std::string& path) : file_(path) { file_.stream() << kColumns << '\n'; }
+TimeseriesWriter::TimeseriesWriter(const std::string& path, bool tissue) : file_(path), tissue_(tissue) {
+    file_.stream() << kColumns << (tissue ? kTissueColumns : "") << '\n';
+}
 
-void TimeseriesWriter::write(const Measurements& m) { row(file_.stream(), m); }
+void TimeseriesWriter::write(const Measurements& m, const TissueReadout* tissue) {
+    auto& o = file_.stream();
+    row(o, m, !tissue_);
+    if (tissue_) {
+        tissueRow(o, tissue ? *tissue : TissueReadout{});
+        o << '\n';
+    }
+}
 
 CellsWriter::CellsWriter(const std::string& path) : file_(path) {
-    file_.stream() << "t_s,cell_id,surface,water_kg,turgor_Pa,young_laplace_Pa,area_m2,perimeter_m,d_eq_m,d_feret_m,"
-                      "roundness,elongation,hoop_strain,max_bond_stretch,fluid_outside\n";
+    file_.stream() << "t_s,cell_id,surface,X_over_X0,water_kg,turgor_Pa,osmotic_Pa,young_laplace_Pa,area_m2,perimeter_m,"
+                      "d_eq_m,d_feret_m,roundness,elongation,hoop_strain,max_bond_stretch,fluid_outside\n";
     file_.stream().precision(10);
 }
 
-void CellsWriter::write(const World& world) {
-    const std::vector<Measurements> cells = measureCells(world);
+void CellsWriter::write(const World& world, const std::vector<double>& fresh_cell_water_kg) {
+    const std::vector<CellReading> cells = readCells(world, fresh_cell_water_kg);
     auto& o = file_.stream();
     for (std::size_t c = 0; c < cells.size(); ++c) {
-        const Measurements& m = cells[c];
-        const bool surface = c < world.cell_surface.size() ? world.cell_surface[c] != 0 : true;
-        o << m.time_s << ',' << c << ',' << (surface ? 1 : 0) << ',' << m.mass_kg << ',' << m.turgor_Pa << ','
-          << m.young_laplace_Pa << ',' << m.area_m2 << ',' << m.perimeter_m << ',' << m.d_eq_m << ',' << m.d_feret_m
+        const Measurements& m = cells[c].m;
+        o << m.time_s << ',' << c << ',' << (cells[c].surface ? 1 : 0) << ',' << cells[c].moisture_ratio << ','
+          << m.mass_kg << ',' << m.turgor_Pa << ',' << cells[c].osmotic_Pa << ',' << m.young_laplace_Pa << ',' << m.area_m2 << ',' << m.perimeter_m << ',' << m.d_eq_m << ',' << m.d_feret_m
           << ',' << m.roundness << ',' << m.elongation << ',' << m.hoop_strain << ',' << m.max_bond_stretch << ','
           << m.fluid_outside << '\n';
     }
@@ -144,6 +171,30 @@ std::string summaryJson(const Simulation& sim, const Protocol& protocol, const M
         o << "  \"A_over_A0\": " << num(m.area_m2 / fr.area_m2) << ",\n";
         o << "  \"P_over_P0\": " << num(m.perimeter_m / fr.perimeter_m) << ",\n";
         o << "  \"Deq_over_D0\": " << num(m.d_eq_m / fr.d_eq_m) << ",\n";
+    }
+    if (isTissue(sim.world())) {
+        const TissueReadout t = readTissue(sim.world(), readCells(sim.world(), protocol.freshCellWater()));
+        auto spread = [&](const char* name, const Spread& s) {
+            o << "    " << quote(name) << ": {\"mean\": " << num(s.mean) << ", \"sd\": " << num(s.sd)
+              << ", \"min\": " << num(s.min) << ", \"max\": " << num(s.max) << "},\n";
+        };
+        o << "  \"tissue\": {\n";
+        o << "    \"cells\": " << t.cells << ", \"surface_cells\": " << t.surface_cells
+          << ", \"inner_cells\": " << t.inner_cells << ",\n";
+        spread("X_over_X0", t.moisture_ratio);
+        spread("turgor_Pa", t.turgor_Pa);
+        spread("area_m2", t.area_m2);
+        o << "    \"inner\": {\"X_over_X0\": " << num(t.inner_moisture_ratio) << ", \"turgor_Pa\": "
+          << num(t.inner_turgor_Pa) << ", \"area_m2\": " << num(t.inner_area_m2) << "},\n";
+        o << "    \"surface\": {\"X_over_X0\": " << num(t.surface_moisture_ratio) << ", \"turgor_Pa\": "
+          << num(t.surface_turgor_Pa) << ", \"area_m2\": " << num(t.surface_area_m2) << "},\n";
+        o << "    \"outline_area_m2\": " << num(t.outline_area_m2) << ",\n";
+        o << "    \"space_area_m2\": " << num(t.space_area_m2) << ",\n";
+        o << "    \"space_fraction\": " << num(t.space_fraction) << ",\n";
+        o << "    \"bonds_intact\": " << t.bonds_intact << ",\n";
+        o << "    \"bonds_broken\": " << t.bonds_broken << ",\n";
+        o << "    \"max_lamella_strain\": " << num(t.max_lamella_strain) << "\n";
+        o << "  },\n";
     }
     o << "  \"steady\": " << (info.steady ? "true" : "false") << ",\n";
     o << "  \"stages_completed\": " << protocol.records().size() << ",\n";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/core/diagnostics.hpp"
+#include "engine/core/tissue_readout.hpp"
 #include "engine/run/health.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/run/protocol.hpp"
@@ -15,19 +16,23 @@ namespace cellsim {
 
 class TimeseriesWriter {
 public:
-    explicit TimeseriesWriter(const std::string& path);
-    void write(const Measurements& m);
+    // A tissue's file has the tissue's columns after the cell's (spread over the cells, inner against surface
+    // cells, outline, intercellular space, bonds).
+    explicit TimeseriesWriter(const std::string& path, bool tissue = false);
+    void write(const Measurements& m, const TissueReadout* tissue = nullptr);
     void commit() { file_.commit(); }
 
 private:
     AtomicFile file_;
+    bool tissue_ = false;
 };
 
 // cells.csv of a tissue: one row per cell per output interval, each cell measured on its own (TISSUE §T4).
 class CellsWriter {
 public:
     explicit CellsWriter(const std::string& path);
-    void write(const World& world);
+    // X_over_X0 from each cell's fresh water (Protocol::freshCellWater; nan before the fresh reference).
+    void write(const World& world, const std::vector<double>& fresh_cell_water_kg);
     void commit() { file_.commit(); }
 
 private:

@@ -74,6 +74,15 @@ std::vector<double> pointsXyz(const std::vector<double>& xs, const std::vector<d
     return xyz;
 }
 
+// The cell each of n particles belongs to: particle i is in cell c when starts[c] <= i < starts[c + 1]
+// (starts empty: one cell, 0).
+std::vector<int> cellIds(const std::vector<std::uint32_t>& starts, std::size_t n) {
+    std::vector<int> id(n, 0);
+    for (std::size_t c = 0; c + 1 < starts.size(); ++c)
+        for (std::size_t i = starts[c]; i < starts[c + 1] && i < n; ++i) id[i] = static_cast<int>(c);
+    return id;
+}
+
 std::vector<int> flags(const std::vector<std::uint32_t>& flagged, std::size_t n) {
     std::vector<int> out(n, 0);
     for (std::uint32_t i : flagged) {
@@ -106,6 +115,7 @@ void writeFluidVtp(const Snapshot& s, const std::string& path) {
     dataArray(out, "Float64", "velocity_m_s", 3, velocity);
     dataArray(out, "Float64", "mass_kg", 1, mass);
     dataArray(out, "Int32", "flagged", 1, flags(s.flagged_fluid, n), 30);
+    dataArray(out, "Int32", "cell_id", 1, cellIds(s.fluid_cell_start, n), 30);
     out << "      </PointData>\n"
            "      <Points>\n";
     dataArray(out, "Float64", "", 3, pointsXyz(s.fluid_x_m, s.fluid_y_m, n));
@@ -142,6 +152,7 @@ void writeWallVtp(const Snapshot& s, const std::string& path) {
     out << "      <PointData Scalars=\"tension_N\">\n";
     dataArray(out, "Float64", "tension_N", 1, bead_tension);
     dataArray(out, "Int32", "flagged", 1, flags(s.flagged_wall, n), 30);
+    dataArray(out, "Int32", "cell_id", 1, cellIds(s.wall_ring_start, n), 30);
     out << "      </PointData>\n"
            "      <CellData Scalars=\"tension_N\">\n";
     dataArray(out, "Float64", "tension_N", 1, element_tension);

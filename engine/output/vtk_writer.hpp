@@ -2,10 +2,12 @@
 // ParaView output of Snapshots: VTK XML PolyData (.vtp, ASCII) and a .pvd time collection.
 //
 //   fluid .vtp: one point (x, y, 0) and one vertex cell per fluid particle; PointData
-//               pressure_Pa, density_kg_m3, velocity_m_s (3 components, z = 0), mass_kg, flagged.
+//               pressure_Pa, density_kg_m3, velocity_m_s (3 components, z = 0), mass_kg, flagged, cell_id
+//               (the particle's cell of a tissue, 0 for a single cell).
 //   wall  .vtp: one point per bead and one 2-point line cell per wall element k -> k+1 (the last
 //               to the first), so the lines form the closed wall polyline; CellData tension_N (the
-//               element's tension), PointData tension_N (mean of the bead's two elements), flagged.
+//               element's tension), PointData tension_N (mean of the bead's two elements), flagged, cell_id
+//               (the bead's ring).
 //   Both carry FieldData TimeValue [s] and step.
 // Every file is written to a temporary file and renamed into place (AtomicFile), so ParaView or a
 // file watcher never reads half a file. Values are written with 17 significant digits: doubles

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 
+#include "engine/core/cell_view.hpp"
+#include "engine/core/tissue_readout.hpp"
+
 namespace cellsim {
 
 Protocol::Protocol(Simulation& sim)
@@ -64,6 +67,8 @@ void Protocol::endStage(bool steady) {
         fresh_.hull_perimeter_m = last_.hull_perimeter_m;
         fresh_.d_eq_m = last_.d_eq_m;
         fresh_.d_feret_m = last_.d_feret_m;
+        fresh_cell_water_kg_.clear();
+        if (isTissue(sim_.world())) fresh_cell_water_kg_ = cellWater(sim_.world());
     }
     ++stage_;
     stage_started_ = false;

@@ -44,6 +44,10 @@ public:
     std::size_t stageIndex() const { return stage_; }
     const std::vector<StageRecord>& records() const { return records_; }
     const FreshReference& fresh() const { return fresh_; }
+    // Each cell's water at the fresh reference [kg], in cell order (empty before it, and for a single cell).
+    const std::vector<double>& freshCellWater() const { return fresh_cell_water_kg_; }
+    // That list in a state file (format 6 on; at the payload's end, so the earlier formats' layout stands).
+    void serializeFreshCellWater(StateArchive& ar) { ar.io(fresh_cell_water_kg_); }
     const std::vector<std::string>& notes() const { return notes_; }  // clamps and other warnings
     std::uint64_t sampleSteps() const { return sample_steps_; }
     void serialize(StateArchive& ar);  // stage, ramp origin, steady window, records (state files)
@@ -73,6 +77,7 @@ private:
     Measurements last_;
     std::vector<StageRecord> records_;
     FreshReference fresh_;
+    std::vector<double> fresh_cell_water_kg_;
     std::vector<std::string> notes_;
 };
 

@@ -5,7 +5,9 @@
 #include <iterator>
 #include <string>
 
+#include "engine/core/cell_view.hpp"
 #include "engine/core/input_error.hpp"
+#include "engine/core/tissue_readout.hpp"
 
 #include "engine/run/state_file.hpp"
 
@@ -65,6 +67,26 @@ Snapshot Runner::snapshot() const {
     if (fresh.valid) {
         s.moisture_ratio = s.fluid_mass_total_kg / fresh.mass_kg;
         s.area_ratio = s.area_m2 / fresh.area_m2;
+    }
+    const World& world = sim_.world();
+    if (isTissue(world)) {
+        s.fluid_cell_start = world.fluid.cell_start;
+        for (const CellReading& c : readCells(world, protocol_.freshCellWater())) {
+            Snapshot::CellReadout r;
+            r.moisture_ratio = std::isnan(c.moisture_ratio) ? 1.0 : c.moisture_ratio;
+            r.turgor_Pa = c.m.turgor_Pa;
+            r.osmotic_Pa = c.osmotic_Pa;
+            r.area_m2 = c.m.area_m2;
+            r.centre_x_m = c.centre_x_m;
+            r.centre_y_m = c.centre_y_m;
+            r.surface = c.surface;
+            s.cells.push_back(r);
+        }
+        for (const World::LamellaBond& b : world.lamella_bonds) {
+            s.bond_bead_a.push_back(b.a);
+            s.bond_bead_b.push_back(b.b);
+            s.bond_broken.push_back(b.broken ? 1 : 0);
+        }
     }
     s.healthy = failure_.ok;
     if (!failure_.ok) {

@@ -32,8 +32,9 @@ public:
     Protocol& protocol() { return protocol_; }
     const Protocol& protocol() const { return protocol_; }
     const Measurements& last() const { return last_; }           // the newest healthy measurement
-    // The simulation's snapshot with X/X0 and A/A0 (when the fresh reference is known) and, after a failed
-    // health check, the offending particles flagged.
+    // The simulation's snapshot with X/X0 and A/A0 (when the fresh reference is known), a tissue's cells
+    // (each with its own X/X0) and lamella bonds, and, after a failed health check, the offending particles
+    // flagged.
     Snapshot snapshot() const;
     bool healthy() const { return failure_.ok; }
     const HealthReport& failure() const { return failure_; }

@@ -22,6 +22,7 @@ std::vector<std::uint8_t> captureState(Simulation& sim, Protocol& protocol, Heal
     sim.serialize(ar);
     protocol.serialize(ar);
     health.serialize(ar);
+    protocol.serializeFreshCellWater(ar);
     return std::move(ar).release();
 }
 
@@ -85,6 +86,7 @@ std::optional<SceneRecord> loadPayload(std::vector<std::uint8_t> payload, std::u
     sim.serialize(ar);
     protocol.serialize(ar);
     health.serialize(ar);
+    if (version >= 6) protocol.serializeFreshCellWater(ar);
     if (!ar.atEnd()) ar.fail("unexpected data after the end");
     return record;
 }

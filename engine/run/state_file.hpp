@@ -13,8 +13,8 @@
 namespace cellsim {
 
 // 2: dry-matter shares, wall modulus factor; 3: contact pairs carry their force-cutoff split as well;
-// 5: the payload starts with the scene record
-constexpr std::uint32_t kStateFormatVersion = 5;
+// 5: the payload starts with the scene record; 6: each cell's fresh water at the payload's end
+constexpr std::uint32_t kStateFormatVersion = 6;
 // Format 4 is the same payload without the scene record: it still loads, with what it cannot check said.
 constexpr std::uint32_t kOldestStateFormatVersion = 4;
 

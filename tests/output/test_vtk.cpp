@@ -227,3 +227,20 @@ TEST_CASE("writers throw std::runtime_error naming the path they cannot write") 
     CHECK_THROWS_WITH_AS(writeFluidVtp(handMade(), missing), doctest::Contains(missing.c_str()), std::runtime_error);
     CHECK_THROWS_WITH_AS(writeWallVtp(handMade(), missing), doctest::Contains(missing.c_str()), std::runtime_error);
 }
+
+TEST_CASE("tissue .vtp: every fluid particle and wall bead carries its cell's id; a single cell's are all 0") {
+    TempDir dir;
+    // Two rings of two beads each and fluid cells of 1 and 2 particles: cell ids by hand.
+    Snapshot s = handMade();
+    s.wall_ring_start = {0, 2, 4};
+    s.fluid_cell_start = {0, 1, 3};
+    writeFluidVtp(s, (dir.path / "fluid.vtp").string());
+    writeWallVtp(s, (dir.path / "wall.vtp").string());
+    CHECK(arrayIn(readFile(dir.path / "fluid.vtp"), "<PointData", "cell_id") == std::vector<double>{0, 1, 1});
+    CHECK(arrayIn(readFile(dir.path / "wall.vtp"), "<PointData", "cell_id") == std::vector<double>{0, 0, 1, 1});
+    const Snapshot one = handMade();
+    writeFluidVtp(one, (dir.path / "fluid1.vtp").string());
+    writeWallVtp(one, (dir.path / "wall1.vtp").string());
+    CHECK(arrayIn(readFile(dir.path / "fluid1.vtp"), "<PointData", "cell_id") == std::vector<double>{0, 0, 0});
+    CHECK(arrayIn(readFile(dir.path / "wall1.vtp"), "<PointData", "cell_id") == std::vector<double>{0, 0, 0, 0});
+}

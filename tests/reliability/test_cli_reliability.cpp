@@ -370,9 +370,25 @@ TEST_CASE("a state saved by a cellsim whose parameter tables differ is refused o
     CHECK_MESSAGE(health.output.find("note: [health] key 'max_mach' is defined as 'real 1 [0.01, 10]' in this cellsim, as "
                                      "'real 1 [0.01, 5]' in the one that saved the state; the loaded run uses 1") !=
                       std::string::npos, health.output);
-    // A state of format 4 (no record) still loads, and says what it cannot check.
+    // Format 6 appended each cell's fresh water: for this single cell an empty list, its 8-byte count. Without
+    // it the payload is format 5's, which still loads as it did ...
+    std::vector<std::uint8_t> v5_rest = parts.rest;
+    REQUIRE(v5_rest.size() > 8);
+    v5_rest.resize(v5_rest.size() - 8);
+    {
+        writeState(dir / "v5.state", parts.record, v5_rest);
+        std::string framed5 = readFile(dir / "v5.state");
+        const std::uint32_t five = 5;
+        std::memcpy(framed5.data() + 8, &five, 4);
+        std::ofstream(dir / "v5.state", std::ios::binary) << framed5;
+        const Outcome v5 = runCellsim({"run", "--scene", "fresh_cell", "--until", "3e-6", "--load-state",
+                                       (dir / "v5.state").string(), "--out", (dir / "d").string()});
+        CHECK_MESSAGE(v5.status == 0, v5.output);
+        CHECK(v5.output.find("note:") == std::string::npos);
+    }
+    // ... and a state of format 4 (no record either) still loads, and says what it cannot check.
     const std::uint32_t four = 4;
-    cellsim::writeStateFile((dir / "v4.state").string(), parts.rest);
+    cellsim::writeStateFile((dir / "v4.state").string(), v5_rest);
     std::string framed = readFile(dir / "v4.state");
     std::memcpy(framed.data() + 8, &four, 4);
     std::ofstream(dir / "v4.state", std::ios::binary) << framed;
