@@ -83,6 +83,9 @@ TEST_CASE("tissue readings: each cell's X/X0 is its water over its own fresh wat
                               "[[stage]]\nlabel = \"hold\"\nduration_s = 1e-6\n");
     applyOverride(scene, "geometry.fluid_particles=200");
     Runner runner(scene);
+    // Cell 2 holds 5 % more water than the others before the fresh reference: its own X0 is larger.
+    for (std::size_t a = runner.sim().world().fluid.cellBegin(2); a < runner.sim().world().fluid.cellEnd(2); ++a)
+        runner.sim().world().fluid.mass[a] *= 1.05;
     while (runner.protocol().stageIndex() == 0 && runner.advance(RunTarget{-1, true})) {
     }
     REQUIRE(runner.protocol().fresh().valid);
