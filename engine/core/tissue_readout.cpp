@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "engine/core/cell_view.hpp"
 #include "engine/core/geometry.hpp"
@@ -25,7 +24,7 @@ std::vector<CellReading> readCells(const World& world, const std::vector<double>
         r.m = ms[c];
         r.moisture_ratio = c < fresh_water_kg.size() && fresh_water_kg[c] > 0
                                ? ms[c].mass_kg / fresh_water_kg[c]
-                               : std::numeric_limits<double>::quiet_NaN();
+                               : 1.0;
         r.osmotic_Pa = c < world.cell_osmotic_potential_Pa.size() ? world.cell_osmotic_potential_Pa[c]
                                                                   : world.osmotic_potential_Pa;
         r.surface = c < world.cell_surface.size() ? world.cell_surface[c] != 0 : true;
@@ -75,8 +74,7 @@ TissueReadout readTissue(const World& world, const std::vector<CellReading>& cel
     t.area_m2 = spreadOf(a);
     t.inner_cells = count[0];
     t.surface_cells = count[1];
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    auto mean = [&](int k, int q) { return count[k] ? sum[k][q] / static_cast<double>(count[k]) : nan; };
+    auto mean = [&](int k, int q) { return count[k] ? sum[k][q] / static_cast<double>(count[k]) : 0.0; };
     t.inner_moisture_ratio = mean(0, 0);
     t.surface_moisture_ratio = mean(1, 0);
     t.inner_turgor_Pa = mean(0, 1);

@@ -12,7 +12,7 @@ namespace cellsim {
 
 struct CellReading {
     Measurements m;               // the cell measured as a cell of its own (MODEL §6 metrics)
-    double moisture_ratio = 0;    // X_i/X0_i: water over the cell's fresh water (NaN without a fresh reference)
+    double moisture_ratio = 1;    // X_i/X0_i: water over the cell's fresh water (1 without a fresh reference)
     double osmotic_Pa = 0;        // Pi_i [Pa]
     double centre_x_m = 0, centre_y_m = 0;  // centroid of the wall polygon [m]
     bool surface = false;         // the cell has an exposed wall
@@ -32,7 +32,7 @@ struct Spread {
 struct TissueReadout {
     std::size_t cells = 0, surface_cells = 0, inner_cells = 0;
     Spread moisture_ratio, turgor_Pa, area_m2;  // over every cell [1], [Pa], [m^2]
-    // Means over the inner and over the surface cells (NaN when there are none of the kind).
+    // Means over the inner and over the surface cells (0 when there are none of the kind).
     double inner_moisture_ratio = 0, surface_moisture_ratio = 0;
     double inner_turgor_Pa = 0, surface_turgor_Pa = 0;
     double inner_area_m2 = 0, surface_area_m2 = 0;

@@ -31,7 +31,7 @@ private:
 class CellsWriter {
 public:
     explicit CellsWriter(const std::string& path);
-    // X_over_X0 from each cell's fresh water (Protocol::freshCellWater; nan before the fresh reference).
+    // X_over_X0 from each cell's fresh water (Protocol::freshCellWater; 1 before the fresh reference).
     void write(const World& world, const std::vector<double>& fresh_cell_water_kg);
     void commit() { file_.commit(); }
 

@@ -73,7 +73,7 @@ Snapshot Runner::snapshot() const {
         s.fluid_cell_start = world.fluid.cell_start;
         for (const CellReading& c : readCells(world, protocol_.freshCellWater())) {
             Snapshot::CellReadout r;
-            r.moisture_ratio = std::isnan(c.moisture_ratio) ? 1.0 : c.moisture_ratio;
+            r.moisture_ratio = c.moisture_ratio;
             r.turgor_Pa = c.m.turgor_Pa;
             r.osmotic_Pa = c.osmotic_Pa;
             r.area_m2 = c.m.area_m2;
