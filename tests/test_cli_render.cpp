@@ -97,18 +97,29 @@ TEST_CASE("cellsim render: frames by simulated time, manifest rows, PNG size") {
     fs::remove_all(dir);
 }
 
+namespace {
+// The figure3 command's summary line: "figure3: fresh X/X0 1.000, dried X/X0 0.3.., A/A0 0...".
+struct Figure3Summary {
+    bool found = false;
+    double fresh_x = 0, dried_x = 0, dried_a = 0;
+};
+Figure3Summary figure3Summary(const fs::path& log) {
+    Figure3Summary f;
+    for (const std::string& l : lines(log))
+        f.found = f.found || std::sscanf(l.c_str(), "figure3: fresh X/X0 %lf, dried X/X0 %lf, A/A0 %lf", &f.fresh_x,
+                                         &f.dried_x, &f.dried_a) == 3;
+    return f;
+}
+}  // namespace
+
 TEST_CASE("cellsim figure3: fresh, dried and side-by-side PNGs of the stated size") {
     const fs::path dir = fs::temp_directory_path() / ("cellsim_figure3_cli_test_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     REQUIRE(runCli("figure3 --size 256x240 --out " + dir.string(), dir / "log.txt") == 0);
-    // The command's summary line: "figure3: fresh X/X0 1.000, dried X/X0 0.3.., A/A0 0...".
-    double fresh_x = 0, dried_x = 0, dried_a = 0;
-    bool summary = false;
-    for (const std::string& l : lines(dir / "log.txt"))
-        summary = summary || std::sscanf(l.c_str(), "figure3: fresh X/X0 %lf, dried X/X0 %lf, A/A0 %lf", &fresh_x,
-                                         &dried_x, &dried_a) == 3;
-    REQUIRE(summary);
+    const Figure3Summary f3 = figure3Summary(dir / "log.txt");
+    REQUIRE(f3.found);
+    const double fresh_x = f3.fresh_x, dried_x = f3.dried_x, dried_a = f3.dried_a;
     CHECK(fresh_x == 1.0);     // the fresh state is its own reference
     CHECK(dried_x < 0.4);      // strongly dried (the command's X/X0 ~ 0.3)
     CHECK(dried_a < 0.6);      // and shrunk with it
@@ -142,12 +153,9 @@ TEST_CASE("cellsim figure3 --scene: one run, its fresh reference beside its end 
     std::ofstream(dir / "short.toml") << text.substr(0, cut);
     REQUIRE(runCli("figure3 --size 200x200 --scene " + (dir / "short.toml").string() + " --out " + (dir / "fig").string(),
                    dir / "log.txt") == 0);
-    double fresh_x = 0, dried_x = 0, dried_a = 0;
-    bool summary = false;
-    for (const std::string& l : lines(dir / "log.txt"))
-        summary = summary || std::sscanf(l.c_str(), "figure3: fresh X/X0 %lf, dried X/X0 %lf, A/A0 %lf", &fresh_x,
-                                         &dried_x, &dried_a) == 3;
-    REQUIRE(summary);
+    const Figure3Summary f3 = figure3Summary(dir / "log.txt");
+    REQUIRE(f3.found);
+    const double fresh_x = f3.fresh_x, dried_x = f3.dried_x, dried_a = f3.dried_a;
     CHECK(fresh_x == 1.0);  // the left panel is the run's own fresh reference
     // The right panel is the end of the same run: X/X0 = Pi_ref / (Psi_e - P) = -300 / (-150 - 158) kPa ~ 0.975
     // (docs/drying.md: 0.977 at -0.15 MPa), neither the fresh state nor a flaccid one.

@@ -38,6 +38,15 @@ RenderOptions squareOptions(int size = 1024) {
     return options;
 }
 
+// Pixels of `colour` (tolerance 1: the exact byte colour, blended only at rims) within reach_px of a point.
+int pixelsOfColourNear(const RgbaImage& image, PixelPoint p, double reach_px, Rgb8 colour) {
+    int count = 0;
+    for (int y = static_cast<int>(p.y_px - reach_px); y <= static_cast<int>(p.y_px + reach_px); ++y)
+        for (int x = static_cast<int>(p.x_px - reach_px); x <= static_cast<int>(p.x_px + reach_px); ++x)
+            count += maxChannelDifference(pixelAt(image, x, y), colour) <= 1;
+    return count;
+}
+
 }  // namespace
 
 TEST_CASE("the wall band is drawn at the wall radius with the wall thickness") {
@@ -327,17 +336,8 @@ TEST_CASE("flagged particles and beads get a magenta ring") {
     const RgbaImage image = renderer().render(s, options);
     const ViewTransform view = computeViewTransform(s, options);
     const Rgb8 magenta = options.style.highlight;
-    // Count highlight pixels (tolerance 1: exact byte colour, blended only at the ring's rims)
-    // within a small box around a point.
     auto magentaNear = [&](double x_m, double y_m, double reach_px) {
-        const PixelPoint p = view.toPixel(x_m, y_m);
-        int count = 0;
-        for (int y = static_cast<int>(p.y_px - reach_px); y <= static_cast<int>(p.y_px + reach_px); ++y) {
-            for (int x = static_cast<int>(p.x_px - reach_px); x <= static_cast<int>(p.x_px + reach_px); ++x) {
-                count += maxChannelDifference(pixelAt(image, x, y), magenta) <= 1;
-            }
-        }
-        return count;
+        return pixelsOfColourNear(image, view.toPixel(x_m, y_m), reach_px, magenta);
     };
     const double wall_reach_px = s.wall_thickness_m * view.pixels_per_m + 15.0;
     CHECK(magentaNear(30e-6, 0.0, 30.0) > 50);       // flagged particle
@@ -363,12 +363,7 @@ TEST_CASE("broken lamella bonds are drawn in the warning colour across the gap, 
     const ViewTransform view = computeViewTransform(s, options);
     const Rgb8 red = options.style.warning;
     auto redNear = [&](double x_m, double y_m, double reach_px) {
-        const PixelPoint p = view.toPixel(x_m, y_m);
-        int count = 0;
-        for (int y = static_cast<int>(p.y_px - reach_px); y <= static_cast<int>(p.y_px + reach_px); ++y)
-            for (int x = static_cast<int>(p.x_px - reach_px); x <= static_cast<int>(p.x_px + reach_px); ++x)
-                count += maxChannelDifference(pixelAt(image, x, y), red) <= 1;
-        return count;
+        return pixelsOfColourNear(image, view.toPixel(x_m, y_m), reach_px, red);
     };
     // The gap's middle, 5 um from either wall's centre line and clear of both bands (3 um half-thickness):
     // only the torn bond's bar can colour it.
