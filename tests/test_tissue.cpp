@@ -11,6 +11,7 @@
 
 #include "engine/core/cell_view.hpp"
 #include "engine/core/diagnostics.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/run/runner.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/scene/tissue_layout.hpp"
@@ -83,6 +84,20 @@ TEST_CASE("tissue layout: 1, 7, 19 and 37 cells, 9r^2 + 3r neighbour pairs one s
             }
         CHECK(neighbours == 9 * r * r + 3 * r);
         if (r > 0) CHECK(closest == rel(d, 1e-12));
+    }
+}
+
+TEST_CASE("tissue: geometry.fluid_particles is per cell, and the cells together stay within its bound") {
+    // 19 cells of 52 631 particles are 999 989; one more per cell passes 1e6 and is refused before anything is
+    // built, naming the key and the most a cell may have.
+    try {
+        Simulation s(tissueScene(2, "\"wall_spring\", \"leapfrog\"", 52632));
+        FAIL("19 x 52632 particles were accepted");
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        INFO(m);
+        CHECK(m.find("fluid_particles") != std::string::npos);
+        CHECK(m.find("at most 52631 per cell") != std::string::npos);
     }
 }
 

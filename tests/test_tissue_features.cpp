@@ -77,6 +77,20 @@ TEST_CASE("tissue outline: three overlapping wall bands enclose the void between
     CHECK(open.outline_area_m2 == rel(3 * kPi * rho * rho, 0.01));
 }
 
+TEST_CASE("tissue outline: cells a thousand times larger coarsen the raster instead of asking for gigabytes") {
+    // Discs of 50 mm radius with the tissue scenes' walls (t_w 6 um, t_ml 1 um): at their half-micrometre pixel
+    // the raster would hold 1.7e11 pixels. Capped at 4096 across, the pixel is about 51 um; the bands, thinner
+    // than a pixel, count at most their own area, and the outline is the three discs within the pixel's error.
+    const double R = 50e-3, side = 2 * R + 9e-3;
+    World w = threeDiscs(R, side, 720);
+    w.wall_thickness_m = 6e-6;
+    w.lamella_thickness_m = 1e-6;
+    const TissueOutline o = measureTissueOutline(w);
+    const double band = 0.5 * 1.05 * 7e-6, pixel = (side + 2 * R) / 4096;
+    CHECK(std::abs(o.outline_area_m2 - 3 * kPi * R * R) <=
+          std::sqrt(2.0) * 6 * kPi * R * pixel + 3 * 2 * kPi * R * 2 * band);
+}
+
 TEST_CASE("tissue readings: each cell's X/X0 is its water over its own fresh water; spread and inner/surface") {
     Scene scene = tissueScene("\"lamella_bonds\", \"leapfrog\"", true,
                               "[[stage]]\nlabel = \"fresh\"\nduration_s = 1e-7\nfresh_reference = true\n"

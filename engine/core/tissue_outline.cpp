@@ -117,7 +117,18 @@ TissueOutline measureTissueOutline(const World& world) {
     const double g = world.wall_thickness_m + world.lamella_thickness_m;
     const double thinnest = world.lamella_thickness_m > 0 ? std::min(world.lamella_thickness_m, world.wall_thickness_m)
                                                           : world.wall_thickness_m;
-    return measureTissueOutline(world, 0.5 * 1.05 * g, 0.5 * thinnest);
+    // At most kMaxRasterSide pixels across the tissue: a tissue of millimetre cells coarsens the raster (its
+    // thin bands then count less exactly) rather than ask for gigabytes each measurement.
+    constexpr double kMaxRasterSide = 4096;
+    const auto& w = world.wall;
+    double extent_m = 0;
+    if (w.size() > 0) {
+        const auto [x_lo, x_hi] = std::minmax_element(w.x.begin(), w.x.end());
+        const auto [y_lo, y_hi] = std::minmax_element(w.y.begin(), w.y.end());
+        extent_m = std::max(*x_hi - *x_lo, *y_hi - *y_lo);
+    }
+    const double pixel_m = std::max(0.5 * thinnest, extent_m / kMaxRasterSide);
+    return measureTissueOutline(world, 0.5 * 1.05 * g, pixel_m);
 }
 
 }  // namespace cellsim

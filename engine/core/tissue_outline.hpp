@@ -19,7 +19,7 @@ struct TissueOutline {
 // of pixel centres, so each boundary contributes at most half a pixel per pixel of its length).
 TissueOutline measureTissueOutline(const World& world, double band_half_width_m, double pixel_m);
 // The tissue's own band: half the bonds' reach, 1.05 (t_w + t_ml) / 2; pixel half the smaller of t_ml and
-// t_w (half a micrometre in the tissue scenes).
+// t_w (half a micrometre in the tissue scenes), coarser for a tissue more than 4096 such pixels across.
 TissueOutline measureTissueOutline(const World& world);
 
 }  // namespace cellsim

@@ -18,6 +18,10 @@ std::string driedRecipeMissing(const Scene& scene) {
     if (!scene.hasEffect("wall_bending") || scene.table("wall_bending").real("stiffness_N_m_rad") <= 0)
         add("no wall bending (wall_bending; recipe 3e-10 N m/rad)");
     if (!scene.hasEffect("smoothing_rescale")) add("no smoothing-length rescale (smoothing_rescale)");
+    // A tissue's inner cells have no exposed wall to fold: bonded on every side, they keep their wall length
+    // unless it contracts with the water (tissue_dried), and a cell drying without it opened voids.
+    if (scene.table("tissue").integer("rings") > 0 && !scene.hasEffect("wall_contraction"))
+        add("no wall contraction for a tissue's inner cells (wall_contraction; recipe of tissue_dried)");
     return missing;
 }
 

@@ -67,6 +67,9 @@ double wavyPerimeter(double r_mean, double a, int n, std::size_t beads) {
     return l;
 }
 
+// A tissue's fluid particles in all: geometry.fluid_particles' own upper bound (engine/scene/core_tables.cpp).
+constexpr long long kMaxTissueFluidParticles = 1000000;
+
 // Whether the scene's cells are rounded hexagons (a tissue); refuses a tissue the outline cannot build.
 bool isRoundedHexagon(const Scene& scene) {
     const ParamSet& t = scene.table("tissue");
@@ -80,6 +83,14 @@ bool isRoundedHexagon(const Scene& scene) {
         throw InputError(scene.where("geometry", "wall_beads") + ": a rounded-hexagon outline needs a multiple " +
                          "of 6 beads (each flat holds the same beads, facing its neighbour's), got " +
                          std::to_string(g.integer("wall_beads")));
+    // geometry.* is per cell: a tissue's particle count is the cell's times the cells, held to the cell's own
+    // upper bound so memory and set-up stay within what one cell may ask for.
+    const long long rings = t.integer("rings"), cells = 1 + 3 * rings * (rings + 1);
+    if (static_cast<long long>(g.integer("fluid_particles")) * cells > kMaxTissueFluidParticles)
+        throw InputError(scene.where("geometry", "fluid_particles") + ": " + std::to_string(g.integer("fluid_particles")) +
+                         " per cell in " + std::to_string(cells) + " cells exceeds " +
+                         std::to_string(kMaxTissueFluidParticles) + " fluid particles in all; expected at most " +
+                         std::to_string(kMaxTissueFluidParticles / cells) + " per cell");
     if (g.real("fluid_mass_fraction") < 1.0 || g.integer("wall_mode") > 0)
         throw InputError(scene.where("tissue", "outline") + ": a rounded-hexagon outline starts fresh and unperturbed " +
                          "(geometry.fluid_mass_fraction = 1, geometry.wall_mode = 0)");
