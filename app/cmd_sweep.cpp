@@ -72,15 +72,40 @@ std::string readText(const fs::path& p) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// The figure-4 scripts' common head: three panels side by side on the moisture axis.
+void beginFigure4Script(std::ostream& g, const char* comment, const char* png, const char* x_label) {
+    g << "# " << comment << "; restyle freely.\n"
+      << "set terminal pngcairo size 1800,600 font 'DejaVu Sans,16' linewidth 2\n"
+      << "set output '" << png << "'\n"
+      << "set datafile separator ','\n"
+      << "set termoption noenhanced\nset key bottom right font ',12' spacing 1.1\nset grid\nset xrange [0:1.05]\nset yrange [0:1.15]\n"
+      << "set xlabel '" << x_label << "'\n"
+      << "set multiplot layout 1,3\n";
+}
+
+// Each reference set's points of column `col` added to the panel's plot line (or, with feret_fallback, its
+// Feret diameter when it has no `col`); rows whose moisture the source does not state are levels, drawn dashed.
+void plotReferenceSets(std::ostream& g, const std::vector<ReferenceSet>& refs, const std::string& col,
+                       bool feret_fallback) {
+    for (const auto& r : refs) {
+        const std::string rcol = (feret_fallback && r.table.column(col) < 0) ? "Dferet_over_D0" : col;
+        const int cy = r.table.column(rcol), cx = r.table.column("X_over_X0");
+        if (cy < 0) continue;
+        const std::string name = r.name + (rcol != col ? " (Feret)" : "");
+        g << ", \\\n     '" << r.name << ".csv' using 'X_over_X0':'" << rcol
+          << "' with points pt 9 ps 2.2 lc rgb '#c0392b' title '" << name << "'";
+        const std::string level_title = r.name.substr(0, 24) + ": end of drying, X not stated";
+        for (const auto& row : r.table.rows)
+            if (cx >= 0 && !std::isfinite(row[static_cast<std::size_t>(cx)]) && std::isfinite(row[static_cast<std::size_t>(cy)]))
+                g << ", \\\n     " << row[static_cast<std::size_t>(cy)]
+                  << " with lines dt 2 lc rgb '#c0392b' title '" << level_title << "'";
+    }
+}
+
 std::string gnuplotScript(const std::vector<ReferenceSet>& refs) {
     std::ostringstream g;
-    g << "# Figure 4 of the seed paper from figure4.csv (model) and the reference sets; restyle freely.\n"
-         "set terminal pngcairo size 1800,600 font 'DejaVu Sans,16' linewidth 2\n"
-         "set output 'figure4.png'\n"
-         "set datafile separator ','\n"
-         "set termoption noenhanced\nset key bottom right font ',12' spacing 1.1\nset grid\nset xrange [0:1.05]\nset yrange [0:1.15]\n"
-         "set xlabel 'X/X0 (moisture content)'\n"
-         "set multiplot layout 1,3\n";
+    beginFigure4Script(g, "Figure 4 of the seed paper from figure4.csv (model) and the reference sets", "figure4.png",
+                       "X/X0 (moisture content)");
     const char* panels[3][3] = {{"A_over_A0", "(a) cell area A/A0", "A/A0"},
                                 {"Deq_over_D0", "(b) cell diameter D/D0 (equivalent; Feret grey)", "D/D0"},
                                 {"P_over_P0", "(c) cell perimeter P/P0", "P/P0"}};
@@ -92,20 +117,7 @@ std::string gnuplotScript(const std::vector<ReferenceSet>& refs) {
         g << "plot 'figure4.csv' using 'X_over_X0':'" << col << "' with points pt 7 ps 1.8 lc rgb '#1f4e9c' title 'model', \\\n"
           << "     f" << i << "(x) with lines lc rgb '#1f4e9c' title sprintf('fit %.2f X + %.2f', a" << i << ", b" << i << ")";
         if (i == 1) g << ", \\\n     'figure4.csv' using 'X_over_X0':'Dferet_over_D0' with points pt 5 ps 1.4 lc rgb '#7f7f7f' title 'model, Feret'";
-        for (const auto& r : refs) {
-            const std::string rcol = (i == 1 && r.table.column(col) < 0) ? "Dferet_over_D0" : col;
-            const int cy = r.table.column(rcol), cx = r.table.column("X_over_X0");
-            if (cy < 0) continue;
-            const std::string name = r.name + (rcol != col ? " (Feret)" : "");
-            g << ", \\\n     '" << r.name << ".csv' using 'X_over_X0':'" << rcol
-              << "' with points pt 9 ps 2.2 lc rgb '#c0392b' title '" << name << "'";
-            const std::string level_title = r.name.substr(0, 24) + ": end of drying, X not stated";
-            // Rows whose moisture the source does not state are levels, drawn dashed, not points.
-            for (const auto& row : r.table.rows)
-                if (cx >= 0 && !std::isfinite(row[static_cast<std::size_t>(cx)]) && std::isfinite(row[static_cast<std::size_t>(cy)]))
-                    g << ", \\\n     " << row[static_cast<std::size_t>(cy)]
-                      << " with lines dt 2 lc rgb '#c0392b' title '" << level_title << "'";
-        }
+        plotReferenceSets(g, refs, col, i == 1);
         g << "\n";
     }
     g << "unset multiplot\n";
@@ -115,13 +127,8 @@ std::string gnuplotScript(const std::vector<ReferenceSet>& refs) {
 // The tissue's figure 4: per-cell means with SD bars (x and y) against X/X0, and the reference sets.
 std::string tissueGnuplotScript(const std::vector<ReferenceSet>& refs) {
     std::ostringstream g;
-    g << "# Figure 4 for a tissue from figure4_cells.csv: per-cell means, bars one SD over the cells; restyle freely.\n"
-         "set terminal pngcairo size 1800,600 font 'DejaVu Sans,16' linewidth 2\n"
-         "set output 'figure4_cells.png'\n"
-         "set datafile separator ','\n"
-         "set termoption noenhanced\nset key bottom right font ',12' spacing 1.1\nset grid\nset xrange [0:1.05]\nset yrange [0:1.15]\n"
-         "set xlabel 'X/X0 (moisture content, mean over the cells)'\n"
-         "set multiplot layout 1,3\n";
+    beginFigure4Script(g, "Figure 4 for a tissue from figure4_cells.csv: per-cell means, bars one SD over the cells",
+                       "figure4_cells.png", "X/X0 (moisture content, mean over the cells)");
     const char* panels[3][3] = {{"A_over_A0", "(a) cell area A/A0, per cell", "A/A0"},
                                 {"Dferet_over_D0", "(b) Feret diameter D_F/D_F0, per cell", "D/D0"},
                                 {"P_over_P0", "(c) cell perimeter P/P0, per cell", "P/P0"}};
@@ -130,16 +137,7 @@ std::string tissueGnuplotScript(const std::vector<ReferenceSet>& refs) {
         g << "set title '" << panels[i][1] << "'\nset ylabel '" << panels[i][2] << "'\n";
         g << "plot 'figure4_cells.csv' using 'X_over_X0_mean':'" << col << "_mean':'X_over_X0_sd':'" << col
           << "_sd' with xyerrorbars pt 7 ps 1.6 lc rgb '#1f4e9c' title 'tissue: mean +- SD over the cells'";
-        for (const auto& r : refs) {
-            const int cy = r.table.column(col), cx = r.table.column("X_over_X0");
-            if (cy < 0) continue;
-            g << ", \\\n     '" << r.name << ".csv' using 'X_over_X0':'" << col
-              << "' with points pt 9 ps 2.2 lc rgb '#c0392b' title '" << r.name << "'";
-            for (const auto& row : r.table.rows)
-                if (cx >= 0 && !std::isfinite(row[static_cast<std::size_t>(cx)]) && std::isfinite(row[static_cast<std::size_t>(cy)]))
-                    g << ", \\\n     " << row[static_cast<std::size_t>(cy)] << " with lines dt 2 lc rgb '#c0392b' title '"
-                      << r.name.substr(0, 24) << ": end of drying, X not stated'";
-        }
+        plotReferenceSets(g, refs, col, false);
         g << "\n";
     }
     g << "unset multiplot\n";

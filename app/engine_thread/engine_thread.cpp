@@ -9,6 +9,7 @@
 #include "engine/scene/dried_recipe.hpp"
 #include "engine/run/health.hpp"
 #include "engine/core/input_error.hpp"
+#include "engine/core/tissue_readout.hpp"
 #include "engine/scene/presets.hpp"
 #include "engine/scene/scene.hpp"
 
@@ -279,10 +280,9 @@ void EngineThread::recordHistory() {
     history_.mass_kg.push_back(m.mass_kg);
     history_.area_m2.push_back(m.area_m2);
     if (runner_->sim().world().cell_surface.size() > 1) {  // a tissue: surface and inner cells apart
-        const Snapshot s = runner_->snapshot();
         double sum[2] = {0, 0};
         int count[2] = {0, 0};
-        for (const Snapshot::CellReadout& c : s.cells) {
+        for (const CellReading& c : readCells(runner_->sim().world(), runner_->protocol().freshCellWater())) {
             sum[c.surface ? 1 : 0] += c.moisture_ratio;
             ++count[c.surface ? 1 : 0];
         }
