@@ -201,3 +201,35 @@ TEST_CASE("tissue water: in surface mode only exposed walls see Psi_e and the su
         }
     }
 }
+
+TEST_CASE("cell_to_cell_transport: no cell's water changes by more than the cap in a step, and the cap keeps the "
+          "exchange antisymmetric") {
+    // Flaccid cells, the centre given half as much water again: Psi_0 = -200 kPa against -300 kPa in the ring.
+    // At the largest conductance (1e-4 m/(Pa s)) one step of 1e-8 s (half the network's stability limit) would
+    // move 1.8e-3 of the centre's water (six contacts of ~40 um: rho_w L_cc H L dPsi dt / M), three and a half
+    // times a cap of 5e-4 (the cap of MODEL §3.2 (c), set lower so that it binds).
+    Scene scene = sevenCells(kNetworkEffects,
+                             "[osmotic_transport]\npermeability_m_Pa_s = 0\nosmotic_law = \"van_t_hoff\"\n"
+                             "osmotic_potential_Pa = -300e3\n[cell_to_cell_transport]\nconductance_m_Pa_s = 1e-4\n"
+                             "max_mass_change_per_step = 5e-4\n[numerics]\ndt_s = 1e-8\n",
+                             true);
+    Simulation sim(scene);
+    World& w = sim.world();
+    scaleCell(w, 0, 1.5);
+    const std::vector<double> before = cellWater(w);
+    sim.step();
+    const std::vector<double> after = cellWater(w);
+    double largest = 0, total_before = 0, total_after = 0;
+    for (std::size_t c = 0; c < 7; ++c) {
+        largest = std::max(largest, std::abs(after[c] / before[c] - 1));
+        total_before += before[c];
+        total_after += after[c];
+    }
+    // The centre changes the most and is held to the cap exactly (to the per-particle scalings' round-off);
+    // without the cap it changes by 1.8e-3.
+    CHECK(std::abs(after[0] / before[0] - 1) == rel(5e-4, 1e-9));
+    CHECK(largest <= 5e-4 * (1 + 1e-9));
+    CHECK(after[0] < before[0]);  // water leaves the cell of higher potential
+    // One factor scales every pair's flux, so what leaves the centre enters the ring: the total to round-off.
+    CHECK(total_after == rel(total_before, 1e-13));
+}
