@@ -55,8 +55,9 @@ def source_files():
 
 
 def sync_tree(src_dir):
-    """Copies the checkout (tracked and untracked files) to src_dir; unchanged files keep their time stamps so
-    the scratch build stays incremental. Returns a digest of the sources."""
+    """Copies the checkout (tracked and untracked files) to src_dir and removes the files the checkout no longer
+    has (a moved source would otherwise stay in the copy); unchanged files keep their time stamps so the scratch
+    build stays incremental. Returns a digest of the sources."""
     digest = hashlib.sha256()
     files = source_files()
     for f in sorted(files):
@@ -66,6 +67,10 @@ def sync_tree(src_dir):
         if not dst.exists() or dst.read_bytes() != data:
             dst.parent.mkdir(parents=True, exist_ok=True)
             dst.write_bytes(data)
+    keep = set(files)
+    for old in src_dir.rglob("*"):
+        if old.is_file() and old.relative_to(src_dir).as_posix() not in keep:
+            old.unlink()
     return digest.hexdigest()
 
 
