@@ -3,8 +3,8 @@
 # `cellsim bench accuracy --quick` end to end (about 10 s; it runs in CI).
 find_package(doctest CONFIG REQUIRED)
 include(doctest)
-add_executable(accuracy_tests ../test_main.cpp ../test_accuracy.cpp ../test_accuracy_study.cpp)
-target_link_libraries(accuracy_tests PRIVATE cellsim_engine doctest::doctest)
+add_executable(accuracy_tests ../test_accuracy.cpp ../test_accuracy_study.cpp)
+target_link_libraries(accuracy_tests PRIVATE cellsim_engine cellsim_test_main)
 target_compile_definitions(accuracy_tests PRIVATE
   CELLSIM_SCENE_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
   CELLSIM_BINARY="$<TARGET_FILE:cellsim>"

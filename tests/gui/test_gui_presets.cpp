@@ -2,7 +2,8 @@
 // under Xvfb with xdotool. Each must give a sound state: the health monitors (wall collapse included) stay
 // green, and the water potential gap closes (the cell reaches its steady state instead of drying without end);
 // where a preset is not offered (Dried without the dried-cell recipe) it must say so and change nothing.
-// Long (every scene, each preset to steady state): ctest label `hard`.
+// Long (every scene, each preset to steady state): ctest label `hard`; the scenes are walked in three parts, one
+// test each, so that ctest -j runs them side by side.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -38,9 +39,8 @@ std::vector<fs::path> scenesWithTransport() {
 // potential_tolerance_Pa = 1e3 Pa), held over two probes half a second apart.
 constexpr double kGapTolerance_Pa = 2e3;
 
-}  // namespace
-
-TEST_CASE("gui presets: every water preset on every scene that offers it gives a sound state") {
+// Part `part` (0, 1 or 2) of the walk: the scenes whose place in the sorted list leaves that remainder by 3.
+void walkPresets(std::size_t part) {
     if (!haveCommand("Xvfb") || !haveCommand("xdotool")) {
         MESSAGE("Xvfb or xdotool is not installed (bash .ci/install-packages): test skipped");
         return;
@@ -49,7 +49,8 @@ TEST_CASE("gui presets: every water preset on every scene that offers it gives a
     REQUIRE(x.ok());
     const auto scenes = scenesWithTransport();
     REQUIRE(scenes.size() >= 10);
-    for (const fs::path& scene : scenes) {
+    for (std::size_t i = part; i < scenes.size(); i += 3) {
+        const fs::path& scene = scenes[i];
         const std::string name = scene.stem().string();
         const fs::path dir = fs::path(kOut) / ("gui_presets_" + name);
         fs::remove_all(dir);
@@ -97,4 +98,16 @@ TEST_CASE("gui presets: every water preset on every scene that offers it gives a
         app.press("ctrl+q");
         CHECK(app.wait(30) == 0);
     }
+}
+
+}  // namespace
+
+TEST_CASE("gui presets: every water preset on every scene that offers it gives a sound state (scenes 1, 4, 7, ...)") {
+    walkPresets(0);
+}
+TEST_CASE("gui presets: every water preset on every scene that offers it gives a sound state (scenes 2, 5, 8, ...)") {
+    walkPresets(1);
+}
+TEST_CASE("gui presets: every water preset on every scene that offers it gives a sound state (scenes 3, 6, 9, ...)") {
+    walkPresets(2);
 }

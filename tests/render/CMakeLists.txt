@@ -6,12 +6,11 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)   # stb_image to decode the 
 include(doctest)
 
 add_executable(render_tests
-  test_main.cpp
   test_gl_functions.cpp
   test_png_writer.cpp
   test_render_helpers.cpp
   test_render_pixels.cpp
   test_side_by_side.cpp
   test_video_writer.cpp)
-target_link_libraries(render_tests PRIVATE cellsim_render doctest::doctest PkgConfig::STB)
+target_link_libraries(render_tests PRIVATE cellsim_render cellsim_test_main PkgConfig::STB)
 doctest_discover_tests(render_tests)
