@@ -8,12 +8,20 @@
 #include "render/colour.hpp"
 #include "render/font_atlas.hpp"
 #include "render/frame_layout.hpp"
+#include "render/view_transform.hpp"
 
 namespace cellsim::render {
+
+// Half extent of a triangle's edges that need no smoothing: far beyond any offset, so its coverage is 1.
+inline constexpr float kNoEdge_px = 1e9f;
 
 struct FlatVertex {           // triangle-list vertex
     float x_px, y_px;
     Rgba colour;
+    // Shader anti-aliasing of a segment (appendSegment): this vertex's offset from the segment's middle across and
+    // along it, and the segment's half width and half length [px]; coverage falls from 1 to 0 across the pixel
+    // centred on each edge, as for the discs. Plain triangles keep the defaults (no edge to smooth).
+    float across_px = 0.0f, along_px = 0.0f, half_across_px = kNoEdge_px, half_along_px = kNoEdge_px;
 };
 
 struct DiscInstance {         // an anti-aliased disc, or a ring when inner_radius_px > 0
@@ -46,6 +54,10 @@ struct DrawList {
 void appendQuad(DrawLayer& layer, float x0, float y0, float x1, float y1, float x2, float y2, float x3,
                 float y3, Rgba colour);  // corners in order around the quad
 void appendRect(DrawLayer& layer, const PixelRect& rect, Rgba colour);
+// A bar of half width half_width_px from a to b with anti-aliased long edges (and ends, if smooth_ends; a bar
+// whose ends a join disc covers leaves them hard, so neighbouring bars leave no seam): no multisampling needed.
+void appendSegment(DrawLayer& layer, PixelPoint a, PixelPoint b, float half_width_px, Rgba colour,
+                   bool smooth_ends);
 
 enum class TextAlign { Left, Centre, Right };
 // Lays out utf8 with its baseline at baseline_y_px, x_px being its left/centre/right end;

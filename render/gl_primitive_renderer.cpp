@@ -21,7 +21,7 @@ GlPrimitiveRenderer::GlPrimitiveRenderer(const GlFunctions& gl)
       text_viewport_(text_.uniform("u_viewport_px")),
       text_atlas_(text_.uniform("u_atlas")),
       text_colour_(text_.uniform("u_colour")) {
-    // Flat triangles: position (2 floats) + colour (4 floats) per vertex.
+    // Flat triangles: position (2 floats), colour (4 floats) and the segment's edge offsets (4 floats) per vertex.
     gl.GenVertexArrays(1, &flat_vao_);
     gl.GenBuffers(1, &flat_vbo_);
     gl.BindVertexArray(flat_vao_);
@@ -30,6 +30,8 @@ GlPrimitiveRenderer::GlPrimitiveRenderer(const GlFunctions& gl)
     gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(FlatVertex), byteOffset(offsetof(FlatVertex, x_px)));
     gl.EnableVertexAttribArray(1);
     gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(FlatVertex), byteOffset(offsetof(FlatVertex, colour)));
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(FlatVertex), byteOffset(offsetof(FlatVertex, across_px)));
 
     // Discs: a static unit-square strip, and per-instance centre/radii + colour.
     static const float corners[8] = {-1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f};

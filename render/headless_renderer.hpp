@@ -23,10 +23,10 @@ namespace cellsim::render {
 
 class HeadlessRenderer {
 public:
-    // msaa_samples: 4 smooths the wall band's straight edges (discs and text are anti-aliased in
-    // their shaders anyway); <= 1 turns multisampling off. Clamped to what the driver offers.
+    // msaa_samples: every primitive is anti-aliased in its shader (discs, segments, text), so none are needed;
+    // > 1 multisamples on top, at a cost (render_bench times both). Clamped to what the driver offers.
     // Throws std::runtime_error if no OSMesa 3.3 core context can be made.
-    explicit HeadlessRenderer(int msaa_samples = 4);
+    explicit HeadlessRenderer(int msaa_samples = 0);
     ~HeadlessRenderer();
     HeadlessRenderer(const HeadlessRenderer&) = delete;
     HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;

@@ -22,11 +22,12 @@ void appendPlates(const Snapshot& s, const ViewTransform& view, DrawLayer& out) 
         const double ox = side * thick_m * ax, oy = side * thick_m * ay;
         const PixelPoint a = view.toPixel(fx - half_len_m * tx, fy - half_len_m * ty);
         const PixelPoint b = view.toPixel(fx + half_len_m * tx, fy + half_len_m * ty);
-        const PixelPoint c = view.toPixel(fx + half_len_m * tx + ox, fy + half_len_m * ty + oy);
         const PixelPoint d = view.toPixel(fx - half_len_m * tx + ox, fy - half_len_m * ty + oy);
-        appendQuad(out, static_cast<float>(a.x_px), static_cast<float>(a.y_px), static_cast<float>(b.x_px),
-                   static_cast<float>(b.y_px), static_cast<float>(c.x_px), static_cast<float>(c.y_px),
-                   static_cast<float>(d.x_px), static_cast<float>(d.y_px), kSteel);
+        // The plate as a bar along its mid-line, every edge smoothed.
+        const PixelPoint mid_a{0.5 * (a.x_px + d.x_px), 0.5 * (a.y_px + d.y_px)};
+        const PixelPoint mid_b{b.x_px + 0.5 * (d.x_px - a.x_px), b.y_px + 0.5 * (d.y_px - a.y_px)};
+        const float half_thick_px = static_cast<float>(0.5 * std::hypot(d.x_px - a.x_px, d.y_px - a.y_px));
+        appendSegment(out, mid_a, mid_b, half_thick_px, kSteel, true);
     }
 }
 

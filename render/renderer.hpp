@@ -2,7 +2,6 @@
 // cellsim::render::Renderer: draws a Snapshot into the current GL framebuffer.
 // For a GLFW window (the headless path is HeadlessRenderer, which wraps this):
 //
-//   glfwWindowHint(GLFW_SAMPLES, 4);   // the wall band's straight edges rely on multisampling
 //   ... create a 3.3 core window, make it current ...
 //   cellsim::render::Renderer renderer(
 //       [](const char* n) -> void* { return reinterpret_cast<void*>(glfwGetProcAddress(n)); });

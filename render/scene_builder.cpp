@@ -50,12 +50,9 @@ void appendScene(const Snapshot& s, const RenderOptions& options, const FrameLay
     for (std::size_t q = 0; q < std::min({s.bond_bead_a.size(), s.bond_bead_b.size(), s.bond_broken.size()}); ++q) {
         if (!s.bond_broken[q] || s.bond_bead_a[q] >= bead_count || s.bond_bead_b[q] >= bead_count) continue;
         const PixelPoint a = beads_px[s.bond_bead_a[q]], b = beads_px[s.bond_bead_b[q]];
-        const double dx = b.x_px - a.x_px, dy = b.y_px - a.y_px, length = std::hypot(dx, dy);
-        const float nx = length > 0 ? static_cast<float>(-dy / length) * 0.5f * bond_px : 0.5f * bond_px;
-        const float ny = length > 0 ? static_cast<float>(dx / length) * 0.5f * bond_px : 0.0f;
         const float ax = static_cast<float>(a.x_px), ay = static_cast<float>(a.y_px);
         const float bx = static_cast<float>(b.x_px), by = static_cast<float>(b.y_px);
-        appendQuad(out.wall, ax + nx, ay + ny, bx + nx, by + ny, bx - nx, by - ny, ax - nx, ay - ny, torn);
+        appendSegment(out.wall, a, b, 0.5f * bond_px, torn, false);
         out.wall.discs.push_back({ax, ay, 0.5f * bond_px + 1.0f, 0.0f, torn});  // the torn ends, seen even when
         out.wall.discs.push_back({bx, by, 0.5f * bond_px + 1.0f, 0.0f, torn});  // the two beads still touch
     }

@@ -1,6 +1,5 @@
 #include "render/wall_band.hpp"
 
-#include <cmath>
 #include <cstddef>
 
 namespace cellsim::render {
@@ -10,21 +9,11 @@ void appendWallBand(const std::vector<PixelPoint>& beads_px, float thickness_px,
     const std::size_t n = beads_px.size();
     if (n == 0 || !(thickness_px > 0.0f)) return;
     const double half = 0.5 * thickness_px;
-    if (n >= 2) {
-        for (std::size_t k = 0; k < n; ++k) {
-            const PixelPoint& a = beads_px[k];
-            const PixelPoint& b = beads_px[(k + 1) % n];
-            const double dx = b.x_px - a.x_px, dy = b.y_px - a.y_px;
-            const double length = std::hypot(dx, dy);
-            if (!(length > 0.0)) continue;  // coincident beads: the join disc covers them
-            const double nx = -dy / length * half, ny = dx / length * half;
-            appendQuad(layer,
-                       static_cast<float>(a.x_px + nx), static_cast<float>(a.y_px + ny),
-                       static_cast<float>(b.x_px + nx), static_cast<float>(b.y_px + ny),
-                       static_cast<float>(b.x_px - nx), static_cast<float>(b.y_px - ny),
-                       static_cast<float>(a.x_px - nx), static_cast<float>(a.y_px - ny), colour);
-        }
-    }
+    // Coincident beads give no segment: the join disc covers them. The segments' ends lie under the join discs,
+    // so only their long edges are smoothed.
+    if (n >= 2)
+        for (std::size_t k = 0; k < n; ++k)
+            appendSegment(layer, beads_px[k], beads_px[(k + 1) % n], static_cast<float>(half), colour, false);
     for (const PixelPoint& p : beads_px) {
         layer.discs.push_back({static_cast<float>(p.x_px), static_cast<float>(p.y_px),
                                static_cast<float>(half), 0.0f, colour});

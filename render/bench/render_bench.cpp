@@ -112,11 +112,11 @@ void benchmark(cellsim::render::HeadlessRenderer& renderer, const cellsim::Snaps
 int main(int argc, char** argv) {
     const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 15;
     const cellsim::Snapshot snapshot = benchSnapshot();
-    cellsim::render::HeadlessRenderer renderer;  // the default: 4x MSAA
+    cellsim::render::HeadlessRenderer renderer;  // the default: no multisampling (anti-aliased in the shaders)
     std::printf("render_bench: %zu particles, %zu beads, %s, %d frames per size (medians)\n",
                 snapshot.fluid_x_m.size(), snapshot.wall_x_m.size(), renderer.glRenderer().c_str(), frames);
     benchmark(renderer, snapshot, frames, true);
-    cellsim::render::HeadlessRenderer single_sampled(1);  // for comparison: what multisampling costs
-    benchmark(single_sampled, snapshot, frames, false);
+    cellsim::render::HeadlessRenderer multisampled(4);  // for comparison: what 4x multisampling costs
+    benchmark(multisampled, snapshot, frames, false);
     return 0;
 }

@@ -127,6 +127,39 @@ TEST_CASE("sharp wall corners have round joins: no gap outside the corner, no mi
     CHECK(pixelAt(image, spike_x, static_cast<int>(corner.y_px)) == options.style.background);
 }
 
+TEST_CASE("wall band edges are anti-aliased in the shader: an edge pixel's coverage is 1/2 + half width - distance") {
+    // The folded triangle's long wall from bead 0 to bead 1, crossed by the image column at its middle (x = 0,
+    // 60 um from either join disc). Without multisampling (the renderer's default) the only smoothing is the
+    // flat shader's coverage: clamp(w/2 + 1/2 - d, 0, 1) at a pixel centre d from the wall's centre line. An
+    // aliased edge has no pixel between wall and background; 0.04 allows the 8-bit rounding of the blend (1/255
+    // of the 215 levels between the two colours) and float positions.
+    Snapshot s;
+    s.wall_thickness_m = 6e-6;
+    s.wall_x_m = {-60e-6, 60e-6, -60e-6};
+    s.wall_y_m = {-10e-6, 0.0, 10e-6};
+    RenderOptions options = squareOptions();
+    options.auto_centre = false;
+    options.half_extent_m = 80e-6;
+    const RgbaImage image = renderer().render(s, options);
+    const ViewTransform view = computeViewTransform(s, options);
+    const PixelPoint a = view.toPixel(-60e-6, -10e-6), b = view.toPixel(60e-6, 0.0);
+    const double half_px = 0.5 * s.wall_thickness_m * view.pixels_per_m;
+    const double length = std::hypot(b.x_px - a.x_px, b.y_px - a.y_px);
+    const int column = static_cast<int>(view.toPixel(0.0, 0.0).x_px);
+    const PixelPoint mid = view.toPixel(0.0, -5e-6);
+    int edge_pixels = 0;
+    for (int y = static_cast<int>(mid.y_px - half_px - 3); y <= static_cast<int>(mid.y_px + half_px + 3); ++y) {
+        const double px = column + 0.5 - a.x_px, py = y + 0.5 - a.y_px;
+        const double d = std::abs(px * (b.y_px - a.y_px) - py * (b.x_px - a.x_px)) / length;
+        const double expected = std::clamp(half_px + 0.5 - d, 0.0, 1.0);
+        const double measured = wallCoverage(image, column, y, options.style.background, options.style.wall);
+        CAPTURE(y);
+        CHECK(std::abs(measured - expected) <= 0.04);
+        if (expected > 0.0 && expected < 1.0) ++edge_pixels;
+    }
+    CHECK(edge_pixels >= 2);  // one at each edge of the band, at least
+}
+
 TEST_CASE("particle colours at their centres are the colour map at their values") {
     Snapshot s = ringSnapshot();
     const double pressures[] = {0.0, 250.0, 500.0, 750.0, 1000.0};
