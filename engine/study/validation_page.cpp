@@ -53,6 +53,7 @@ ValidationRun runValidationScene(Scene scene) {
     r.stages = protocol.records();
     r.steps = sim.world().step;
     r.simulated_s = sim.world().time_s;
+    r.rim = measureRimPressure(sim.world());
     return r;
 }
 
@@ -95,9 +96,14 @@ std::string validationPage(const ValidationRun& fresh, const ValidationRun& hoop
       << (fresh.max_water_balance < 1e-12 ? std::string("< 1e-12") : formatted("%.1e", fresh.max_water_balance))
       << " | 0 | ≤ 1e-9 |\n";
     o << formatted("| fluid particles outside the wall, largest over the run | %d | 0 | 0 |\n", fresh.max_fluid_outside);
-    o << formatted("| steps / simulated time to steady (§6.3) | %llu / %.1f µs%s | — | — |\n\n",
+    o << formatted("| steps / simulated time to steady (§6.3) | %llu / %.1f µs%s | — | — |\n",
              static_cast<unsigned long long>(fresh.steps), fresh.simulated_s * 1e6,
              fs.steady ? "" : " (stage time limit, not steady)");
+    // The wall layer (docs/wall_layer.md): what the picture's colour scale has to live with.
+    o << formatted("| pressure of the fluid within h of the wall (%d particles): mean, sd | %.1f kPa, %.1f kPa | interior "
+                   "(%d particles): %.1f kPa, %.1f kPa | reported only ([wall_layer.md](wall_layer.md)) |\n\n",
+                   fresh.rim.rim.count, fresh.rim.rim.mean_Pa / 1e3, fresh.rim.rim.sd_Pa / 1e3, fresh.rim.interior.count,
+                   fresh.rim.interior.mean_Pa / 1e3, fresh.rim.interior.sd_Pa / 1e3);
     o << "Turgor is the volume-weighted mean pressure of the *interior* particles (no wall or virtual bead within\n"
          "2h), as MODEL §0.4 P1 found necessary; the flux law uses the same quantity. The all-particle mean also\n"
          "counts the edge layer, which keeps its compression history and biases the reading high.\n\n";

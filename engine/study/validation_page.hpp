@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/core/diagnostics.hpp"
+#include "engine/core/rim_pressure.hpp"
 #include "engine/run/protocol.hpp"
 #include "engine/scene/scene.hpp"
 
@@ -21,6 +22,7 @@ struct ValidationRun {
     int max_fluid_outside = 0;       // largest count over every sample
     bool finite = true;              // every sample finite
     double max_water_balance = 0;    // largest |M - M(0) - integral flux dt| / M over every sample
+    RimPressure rim;                 // the fluid next to the wall against the interior, at the end
 };
 
 ValidationRun runValidationScene(Scene scene);
