@@ -38,6 +38,21 @@ RenderOptions squareOptions(int size = 1024) {
     return options;
 }
 
+// A folded wall: a thin triangle of three beads, 6 um thick, whose corner at bead 1 is only 9.5 degrees wide.
+Snapshot foldedWall() {
+    Snapshot s;
+    s.wall_thickness_m = 6e-6;
+    s.wall_x_m = {-60e-6, 60e-6, -60e-6};
+    s.wall_y_m = {-10e-6, 0.0, 10e-6};
+    return s;
+}
+RenderOptions foldedWallOptions() {
+    RenderOptions options = squareOptions();
+    options.auto_centre = false;
+    options.half_extent_m = 80e-6;
+    return options;
+}
+
 // Pixels of `colour` (tolerance 1: the exact byte colour, blended only at rims) within reach_px of a point.
 int pixelsOfColourNear(const RgbaImage& image, PixelPoint p, double reach_px, Rgb8 colour) {
     int count = 0;
@@ -101,14 +116,8 @@ TEST_CASE("the wall band is continuous all around the ring") {
 }
 
 TEST_CASE("sharp wall corners have round joins: no gap outside the corner, no miter spike") {
-    // A folded wall: a thin triangle whose corner at bead 1 is only 9.5 degrees wide.
-    Snapshot s;
-    s.wall_thickness_m = 6e-6;
-    s.wall_x_m = {-60e-6, 60e-6, -60e-6};
-    s.wall_y_m = {-10e-6, 0.0, 10e-6};
-    RenderOptions options = squareOptions();
-    options.auto_centre = false;
-    options.half_extent_m = 80e-6;
+    const Snapshot s = foldedWall();  // the corner at bead 1 is 9.5 degrees wide
+    const RenderOptions options = foldedWallOptions();
     const RgbaImage image = renderer().render(s, options);
     const ViewTransform view = computeViewTransform(s, options);
     const double half_px = 0.5 * s.wall_thickness_m * view.pixels_per_m;
@@ -128,18 +137,13 @@ TEST_CASE("sharp wall corners have round joins: no gap outside the corner, no mi
 }
 
 TEST_CASE("wall band edges are anti-aliased in the shader: an edge pixel's coverage is 1/2 + half width - distance") {
-    // The folded triangle's long wall from bead 0 to bead 1, crossed by the image column at its middle (x = 0,
+    // The folded wall's long side from bead 0 to bead 1, crossed by the image column at its middle (x = 0,
     // 60 um from either join disc). Without multisampling (the renderer's default) the only smoothing is the
     // flat shader's coverage: clamp(w/2 + 1/2 - d, 0, 1) at a pixel centre d from the wall's centre line. An
     // aliased edge has no pixel between wall and background; 0.04 allows the 8-bit rounding of the blend (1/255
     // of the 215 levels between the two colours) and float positions.
-    Snapshot s;
-    s.wall_thickness_m = 6e-6;
-    s.wall_x_m = {-60e-6, 60e-6, -60e-6};
-    s.wall_y_m = {-10e-6, 0.0, 10e-6};
-    RenderOptions options = squareOptions();
-    options.auto_centre = false;
-    options.half_extent_m = 80e-6;
+    const Snapshot s = foldedWall();
+    const RenderOptions options = foldedWallOptions();
     const RgbaImage image = renderer().render(s, options);
     const ViewTransform view = computeViewTransform(s, options);
     const PixelPoint a = view.toPixel(-60e-6, -10e-6), b = view.toPixel(60e-6, 0.0);
