@@ -7,7 +7,7 @@ add_dependencies(scene_mutation_fuzz cellsim)
 add_test(NAME "scene mutation fuzz: no signal, no hang, exit 2 writes nothing, exit 0 writes no NaN"
          COMMAND scene_mutation_fuzz 12)
 set_tests_properties("scene mutation fuzz: no signal, no hang, exit 2 writes nothing, exit 0 writes no NaN"
-                     PROPERTIES COST 40)  # about 50 s: started among the first (tests/gui/CMakeLists.txt)
+                     PROPERTIES COST 40)  # one of the longest: started among the first (tests/gui/CMakeLists.txt)
 
 add_executable(cli_reliability_tests test_cli_reliability.cpp)
 target_link_libraries(cli_reliability_tests PRIVATE cellsim_engine cellsim_test_main)
