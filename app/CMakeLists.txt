@@ -6,6 +6,9 @@ if(CELLSIM_WITH_GL)
   list(APPEND CELLSIM_APP_SOURCES cmd_render.cpp frame_export.cpp frame_manifest.cpp fresh_end_figure.cpp main_job.cpp)
 endif()
 add_executable(cellsim ${CELLSIM_APP_SOURCES})
+# Compiled six files at a time: each command file instantiates much of CLI11, which then costs once per batch
+# instead of once per file (a third of the app's compile time).
+set_target_properties(cellsim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 # The same command line without main(), for the command-line fuzzer (tests/fuzz/fuzz_cli.cpp).
 set(CELLSIM_CLI_SOURCES ${CELLSIM_APP_SOURCES})
 list(REMOVE_ITEM CELLSIM_CLI_SOURCES main.cpp)

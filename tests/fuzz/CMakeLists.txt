@@ -9,6 +9,7 @@ foreach(target fuzz_scene fuzz_state)
 endforeach()
 # The command line: the app's sources without main() (app/CMakeLists.txt), with the same definitions.
 add_executable(fuzz_cli fuzz_cli.cpp ${CELLSIM_CLI_SOURCES})
+set_target_properties(fuzz_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)  # as the app (app/CMakeLists.txt)
 target_link_libraries(fuzz_cli PRIVATE cellsim_engine CLI11::CLI11)
 target_include_directories(fuzz_cli PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/app)  # build_commit.hpp
 add_dependencies(fuzz_cli cellsim_build_commit)
